@@ -15,11 +15,6 @@
        *runTime.deltaTValue();
     const label nSub = max(1, label(std::ceil(CoNum/maxCourant)));
     const scalar dt = runTime.deltaTValue()/nSub;
-    if (nSub > 1)
-    {
-        Info<< "Courant " << CoNum << " > maxCourant " << maxCourant
-            << ": " << nSub << " concentration sub-steps" << endl;
-    }
 
     // Net proppant volume out through each patch in this step [m3].
     scalarField patchFlux(mesh.boundary().size(), 0);
@@ -83,5 +78,6 @@
     }
 
     Info<< "C: min " << gMin(C.primitiveField()) << " max "
-        << gMax(C.primitiveField()) << " Courant " << CoNum << endl;
+        << gMax(C.primitiveField()) << " Courant " << CoNum
+        << " sub-steps " << nSub << endl;
 }

@@ -177,11 +177,39 @@ volVectorField Up
     Us
 );
 
-const scalar fullSolveAboveResidual
+// Pressure convergence rules (see pEqn.H).
+const dictionary& pressureControls
 (
     mesh.solutionDict().subDict("concentrationTransport")
-   .get<scalar>("fullSolveAboveResidual")
 );
+const scalar fullSolveAboveResidual
+(
+    pressureControls.get<scalar>("fullSolveAboveResidual")
+);
+const scalar maxFinalResidual
+(
+    pressureControls.get<scalar>("maxFinalResidual")
+);
+
+// Each pressure solve starts from p_rgh extrapolated from the last steps
+// (order 0: the last pressure; 1: linear; 2: quadratic), so that the start
+// error is of that order in the per-step change and the solve is short.
+const label pressureExtrapolationOrder
+(
+    mesh.solutionDict().subDict("concentrationTransport")
+   .lookupOrDefault<label>("pressureExtrapolationOrder", 2)
+);
+if (pressureExtrapolationOrder < 0 || pressureExtrapolationOrder > 2)
+{
+    FatalIOErrorInFunction
+    (
+        mesh.solutionDict().subDict("concentrationTransport")
+    )   << "pressureExtrapolationOrder " << pressureExtrapolationOrder
+        << " is not 0, 1 or 2" << exit(FatalIOError);
+}
+// The solved pressures of the last steps, newest first.
+List<scalarField> p_rghHistory(pressureExtrapolationOrder + 1);
+label p_rghHistorySize = 0;
 
 label pRefCell = 0;
 scalar pRefValue = 0;

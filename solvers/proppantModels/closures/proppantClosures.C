@@ -56,13 +56,12 @@ Foam::proppantClosures::proppantClosures(const dictionary& dict)
 
 Foam::scalar Foam::proppantClosures::viscosity(const scalar C) const
 {
-    const scalar free = max(1 - C/closePacking_, 0);
-    const scalar capAt = pow(maxViscosityRatio_, -1/viscosityExponent_);
-    if (free <= capAt)
+    const scalar free = 1 - C/closePacking_;
+    if (free <= 0)
     {
         return muFluid_*maxViscosityRatio_;
     }
-    return muFluid_*pow(free, -viscosityExponent_);
+    return muFluid_*min(pow(free, -viscosityExponent_), maxViscosityRatio_);
 }
 
 

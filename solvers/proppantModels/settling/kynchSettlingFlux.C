@@ -59,15 +59,27 @@ Foam::scalar Foam::kynchSettlingFlux::godunov
     const scalar Cdown
 ) const
 {
+    return godunov(Cup, Cdown, F(Cup), F(Cdown));
+}
+
+
+Foam::scalar Foam::kynchSettlingFlux::godunov
+(
+    const scalar Cup,
+    const scalar Cdown,
+    const scalar Fup,
+    const scalar Fdown
+) const
+{
     if (Cup <= Cdown)
     {
-        return min(F(Cup), F(Cdown));
+        return min(Fup, Fdown);
     }
     if (Cdown <= Cpeak_ && Cpeak_ <= Cup)
     {
         return Fpeak_;
     }
-    return max(F(Cup), F(Cdown));
+    return max(Fup, Fdown);
 }
 
 
@@ -100,16 +112,29 @@ Foam::tmp<Foam::surfaceScalarField> Foam::kynchSettlingFlux::faceFlux
     );
     surfaceScalarField& flux = tflux.ref();
 
+    // F per cell once; Godunov needs F and C of the two cells of a face.
+    scalarField Fcell(C.size());
+    forAll(C, celli)
+    {
+        Fcell[celli] = F(C[celli]);
+    }
+
     const labelUList& own = mesh.owner();
     const labelUList& nei = mesh.neighbour();
     forAll(own, facei)
     {
         const scalar gs = gDotSf[facei];
+        if (gs == 0)
+        {
+            continue;  // face parallel to gravity: no settling flux
+        }
+        const label o = own[facei];
+        const label n = nei[facei];
         // gs > 0: Sf points down, so the owner is the upper cell.
         flux[facei] =
             gs > 0
-          ? gs*godunov(C[own[facei]], C[nei[facei]])
-          : gs*godunov(C[nei[facei]], C[own[facei]]);
+          ? gs*godunov(C[o], C[n], Fcell[o], Fcell[n])
+          : gs*godunov(C[n], C[o], Fcell[n], Fcell[o]);
     }
 
     forAll(flux.boundaryField(), patchi)

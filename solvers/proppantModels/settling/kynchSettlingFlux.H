@@ -61,6 +61,15 @@ public:
     //- Godunov flux from the cell above (Cup) to the cell below (Cdown)
     scalar godunov(const scalar Cup, const scalar Cdown) const;
 
+    //- The same, with F(Cup) and F(Cdown) already known
+    scalar godunov
+    (
+        const scalar Cup,
+        const scalar Cdown,
+        const scalar Fup,
+        const scalar Fdown
+    ) const;
+
     //- Largest characteristic speed |F'(C)| on [0, Ccp] [m/s], for Courant
     scalar maxWaveSpeed() const;
 
