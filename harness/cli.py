@@ -18,7 +18,7 @@ SUBCOMMANDS = {
     "sweep": "run both methods over a list of Reynolds numbers",
     "doctor": "show OpenFOAM, solver build, Python and rendering status",
 }
-SUBCOMMANDS_AVAILABLE = {"run", "verify", "doctor"}
+SUBCOMMANDS_AVAILABLE = {"run", "verify", "report", "compare", "doctor"}
 METHOD_CHOICES = ("concentration", "mppic")
 
 
@@ -34,6 +34,9 @@ def _add_run(p: argparse.ArgumentParser) -> None:
     src.add_argument("--re", type=_positive, metavar="N",
                      help="paper case at Reynolds number N: muFluid = rhoFluid U w / N")
     src.add_argument("--case", metavar="FILE", help="case file (TOML) or a name under cases/")
+    src.add_argument("--case-dir", type=Path, metavar="PATH",
+                     help="rerun a generated case (or run folder) exactly as it is on disk: "
+                          "./Allclean, ./Allrun, no re-rendering; the report goes into PATH")
     p.add_argument("--method", choices=METHOD_CHOICES + ("both",), default="both")
     p.add_argument("--out", type=Path, metavar="DIR", help="run folder (default under reports/)")
     p.add_argument("--end-time", type=_positive, metavar="T", help="simulated time [s]")
@@ -59,6 +62,21 @@ def _add_verify(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
+def _add_report(p: argparse.ArgumentParser) -> None:
+    p.add_argument("run_dir", type=Path, metavar="RUN_DIR",
+                   help="a run folder with results/ (from harness run or compare)")
+
+
+def _add_compare(p: argparse.ArgumentParser) -> None:
+    p.add_argument("case_a", type=Path, metavar="DIR_A", help="a finished case folder")
+    p.add_argument("case_b", type=Path, metavar="DIR_B", help="another finished case folder")
+    p.add_argument("--labels", nargs=2, metavar=("A", "B"),
+                   help="names in the report (default: the methods, or the folder names)")
+    p.add_argument("--out", type=Path, metavar="DIR",
+                   help="report folder (default reports/compare-<time>)")
+    p.add_argument("--force", action="store_true", help="replace an existing report folder")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="harness",
@@ -72,6 +90,10 @@ def build_parser() -> argparse.ArgumentParser:
             _add_run(p)
         elif name == "verify":
             _add_verify(p)
+        elif name == "report":
+            _add_report(p)
+        elif name == "compare":
+            _add_compare(p)
     return parser
 
 
@@ -97,13 +119,57 @@ def _case_from_args(args):
 def _cmd_run(args) -> int:
     from . import pipeline
 
-    case = _case_from_args(args)
-    run_dir, summaries = pipeline.run(case, args.method, args.out, args.force, args.quiet,
-                                      args.watchdog)
-    for s in summaries:
-        print("\n".join(s.lines()))
-    print(f"run folder: {run_dir}")
-    return 0 if all(s.result.ok for s in summaries) else 1
+    if args.case_dir is not None:
+        ignored = [flag for flag, value in (("--end-time", args.end_time), ("--cells", args.cells),
+                                            ("--set", args.set), ("--out", args.out))
+                   if value]
+        if ignored or args.method != "both":
+            raise HarnessError(f"--case-dir reruns the case as it is on disk; edit its "
+                               f"dictionaries instead of {', '.join(ignored) or '--method'}")
+        outcome = pipeline.rerun(args.case_dir, args.quiet, args.watchdog)
+    else:
+        case = _case_from_args(args)
+        outcome = pipeline.run(case, args.method, args.out, args.force, args.quiet,
+                               args.watchdog)
+    print("\n".join(outcome.lines()))
+    return 0 if outcome.ok and outcome.report else 1
+
+
+def _cmd_report(args) -> int:
+    from .report import build_report
+
+    print(build_report(args.run_dir))
+    return 0
+
+
+def _cmd_compare(args) -> int:
+    import time
+
+    from . import compare
+    from .config import REPO_ROOT
+    from .pipeline import prepare_run_dir
+
+    a, b = compare.load(args.case_a), compare.load(args.case_b)
+    if args.labels:
+        a.label, b.label = args.labels
+    elif a.label == b.label:
+        a.label, b.label = _distinct_names(args.case_a, args.case_b)
+    out = args.out or REPO_ROOT / "reports" / f"compare-{time.strftime('%Y%m%d-%H%M%S')}"
+    out = prepare_run_dir(out, args.force)
+    compare.write_results([a, b], out, f"{a.label} vs {b.label}")
+    from .report import build_report
+
+    print(build_report(out))
+    return 0
+
+
+def _distinct_names(a: Path, b: Path) -> tuple[str, str]:
+    a, b = Path(a).resolve(), Path(b).resolve()
+    for depth in range(1, len(a.parts)):
+        na, nb = "/".join(a.parts[-depth:]), "/".join(b.parts[-depth:])
+        if na != nb:
+            return na, nb
+    raise HarnessError(f"{a} and {b} are the same case")
 
 
 def _cmd_verify(args) -> int:
@@ -147,6 +213,10 @@ def main(argv: list[str] | None = None) -> int:
             return doctor.main()
         if args.command == "run":
             return _cmd_run(args)
+        if args.command == "report":
+            return _cmd_report(args)
+        if args.command == "compare":
+            return _cmd_compare(args)
         return _cmd_verify(args)
     except HarnessError as exc:
         print(f"harness: error: {exc}", file=sys.stderr)

@@ -7,6 +7,7 @@ for a single hex block: cell = ix + nx * iy.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -91,6 +92,17 @@ def read_balance(case_dir: Path) -> np.ndarray:
     if not files:
         raise HarnessError(f"no proppant balance written in {case_dir}")
     return np.loadtxt(files[-1], comments="#", ndmin=2)
+
+
+_ESCAPE = re.compile(rb"Parcel fate: patch outlet \(number, mass\)\s*\n\s*- escape\s*=\s*(\d+),"
+                     rb"\s*([0-9.eE+-]+)")
+
+
+def escaped_mass(case_dir: Path) -> float:
+    """Mass [kg] that left through the outlet, from the MP-PIC cloud's last report in the log."""
+    log = Path(case_dir) / "log.fracturePICFoam"
+    found = _ESCAPE.findall(log.read_bytes()) if log.is_file() else []
+    return float(found[-1][1]) if found else 0.0
 
 
 @dataclass

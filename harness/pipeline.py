@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 import sys
+import threading
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -32,30 +35,39 @@ def prepare_run_dir(path: Path, force: bool) -> Path:
 
 
 class ProgressPrinter:
-    """One status line per solver, rewritten in place on a terminal."""
+    """One status line per solver; on a terminal all lines are redrawn in place (solvers run
+    at the same time), otherwise a line is printed at every tenth of a run."""
 
     def __init__(self, stream=sys.stderr, width: int = 30):
         self.stream = stream
         self.width = width
         self.tty = stream.isatty()
+        self._lines: dict[str, str] = {}
+        self._drawn = 0
         self._last_decile: dict[str, int] = {}
+        self._lock = threading.Lock()
 
-    def __call__(self, p: Progress) -> None:
+    def line(self, p: Progress) -> str:
         filled = int(round(p.fraction * self.width))
         bar = "#" * filled + "." * (self.width - filled)
         remaining = f"{p.remaining:.0f} s" if p.remaining is not None else "?"
-        line = (f"{p.solver:28s} [{bar}] {100 * p.fraction:5.1f}%  t = {p.sim_time:.4g}/"
+        return (f"{p.solver:28s} [{bar}] {100 * p.fraction:5.1f}%  t = {p.sim_time:.4g}/"
                 f"{p.end_time:g} s  elapsed {p.elapsed:.0f} s  remaining {remaining}")
-        if self.tty:
-            self.stream.write("\r" + line)
-            if p.fraction >= 1:
-                self.stream.write("\n")
-        else:
-            decile = int(p.fraction * 10)
-            if self._last_decile.get(p.solver) != decile:
-                self._last_decile[p.solver] = decile
-                self.stream.write(line + "\n")
-        self.stream.flush()
+
+    def __call__(self, p: Progress) -> None:
+        with self._lock:
+            text = self.line(p)
+            if self.tty:
+                self._lines[p.solver] = text
+                up = f"\x1b[{self._drawn}F" if self._drawn else ""
+                self.stream.write(up + "".join(f"\x1b[2K{t}\n" for t in self._lines.values()))
+                self._drawn = len(self._lines)
+            else:
+                decile = int(p.fraction * 10)
+                if self._last_decile.get(p.solver) != decile:
+                    self._last_decile[p.solver] = decile
+                    self.stream.write(text + "\n")
+            self.stream.flush()
 
 
 @dataclass
@@ -112,19 +124,109 @@ def methods_to_run(requested: str, toolchain: Toolchain) -> list[str]:
     return methods
 
 
+def parallel_jobs(n: int) -> int:
+    """Solvers to run at once: one per core, at most n."""
+    return max(1, min(n, os.cpu_count() or 1))
+
+
+def run_all(case_dirs: dict[str, Path], toolchain: Toolchain, watchdog: float,
+            progress: ProgressPrinter | None) -> dict[str, RunResult]:
+    """Run each case's Allrun, as many at once as there are cores; never raises for a
+    solver fault (each result says ok, failed or hung)."""
+    with ThreadPoolExecutor(max_workers=parallel_jobs(len(case_dirs))) as pool:
+        futures = {m: pool.submit(run_case, d, watchdog=watchdog, on_progress=progress,
+                                  toolchain=toolchain) for m, d in case_dirs.items()}
+        return {m: f.result() for m, f in futures.items()}
+
+
+@dataclass
+class RunOutcome:
+    run_dir: Path
+    summaries: list[MethodSummary]
+    report: Path | None = None
+    report_error: str = ""
+
+    @property
+    def ok(self) -> bool:
+        return all(s.result.ok for s in self.summaries)
+
+    def lines(self) -> list[str]:
+        out = [line for s in self.summaries for line in s.lines()]
+        if self.report:
+            out.append(f"report: {self.report}")
+        elif self.report_error:
+            out.append(f"report not built: {self.report_error}")
+        out.append(f"run folder: {self.run_dir}")
+        return out
+
+
+def analyse(case_dirs: dict[str, Path], results: dict[str, RunResult], out_dir: Path,
+            title: str) -> tuple[Path | None, str]:
+    """Measure, compare and report; a failure here keeps every computed result on disk."""
+    from . import compare, report
+
+    try:
+        cases = []
+        for method, case_dir in case_dirs.items():
+            r = results[method]
+            cases.append(compare.load(case_dir, status=r.status, message=r.message,
+                                      log_tail=r.log_tail, runtime_s=r.elapsed))
+        compare.write_results(cases, out_dir, title)
+        return report.build_report(out_dir), ""
+    except (HarnessError, OSError, ValueError, KeyError) as exc:
+        return None, f"{type(exc).__name__}: {exc}"
+
+
 def run(case: Case, method: str = "both", out: Path | None = None, force: bool = False,
-        quiet: bool = False, watchdog: float = 300.0) -> tuple[Path, list[MethodSummary]]:
+        quiet: bool = False, watchdog: float = 300.0) -> RunOutcome:
     toolchain = Toolchain.locate()
     toolchain.require_openfoam()
     case.validate()
     methods = methods_to_run(method, toolchain)
     run_dir = prepare_run_dir(out or default_run_dir(case), force)
-    for m in methods:
-        render_case(case, m, run_dir / m, toolchain)
-    progress = None if quiet else ProgressPrinter()
-    summaries = []
-    for m in methods:
-        result = run_case(run_dir / m, watchdog=watchdog, on_progress=progress,
-                          toolchain=toolchain)
-        summaries.append(summarise(m, result))
-    return run_dir, summaries
+    case_dirs = {m: render_case(case, m, run_dir / m, toolchain) for m in methods}
+    results = run_all(case_dirs, toolchain, watchdog, None if quiet else ProgressPrinter())
+    summaries = [summarise(m, results[m]) for m in methods]
+    report_path, error = analyse(case_dirs, results, run_dir, _title(case))
+    return RunOutcome(run_dir, summaries, report_path, error)
+
+
+def _title(case: Case) -> str:
+    return f"{case.name}: Re = {case.reynolds:.4g}"
+
+
+def cases_in(path: Path) -> dict[str, Path]:
+    """The harness cases in a folder: the folder itself, or its method subfolders."""
+    from .compare import method_of
+
+    path = Path(path)
+    if (path / "system" / "controlDict").is_file():
+        return {method_of(path): path}
+    found = {}
+    for sub in sorted(p for p in path.iterdir() if (p / "system" / "controlDict").is_file()) \
+            if path.is_dir() else []:
+        method = method_of(sub)
+        if method in found:
+            raise HarnessError(f"{path} holds two {method} cases ({found[method].name}, "
+                               f"{sub.name}); use `harness compare` for them")
+        found[method] = sub
+    if not found:
+        raise HarnessError(f"{path} is neither an OpenFOAM case nor a run folder of cases")
+    return found
+
+
+def rerun(path: Path, quiet: bool = False, watchdog: float = 300.0) -> RunOutcome:
+    """Rerun generated cases exactly as they are on disk (./Allclean, then ./Allrun; nothing
+    is re-rendered) and report on them in that folder."""
+    toolchain = Toolchain.locate()
+    toolchain.require_openfoam()
+    case_dirs = cases_in(path)
+    for case_dir in case_dirs.values():
+        if (case_dir / "Allclean").is_file():
+            done = toolchain.run(["./Allclean"], cwd=case_dir)
+            if done.returncode != 0:
+                raise HarnessError(f"{case_dir}/Allclean failed: {done.stderr.strip()}")
+    results = run_all(case_dirs, toolchain, watchdog, None if quiet else ProgressPrinter())
+    summaries = [summarise(m, results[m]) for m in case_dirs]
+    report_path, error = analyse(case_dirs, results, Path(path), f"{Path(path).name} (rerun)")
+    return RunOutcome(Path(path), summaries, report_path, error)

@@ -10,20 +10,16 @@
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 
 import numpy as np
 
 from .. import metrics
 from ..config import paper_case
-from ..fields import read_balance, read_cloud, read_field, read_grid, time_names
+from ..fields import escaped_mass, read_balance, read_cloud, read_field, read_grid, time_names
 from .core import CheckResult, run_check_case
 
 TOLERANCE = {"concentration": 1e-3, "mppic": 5e-3}
-_ESCAPE = re.compile(r"Parcel fate: patch outlet \(number, mass\)\s*\n\s*- escape\s*=\s*(\d+),\s*([0-9.eE+-]+)")
-
-
 def run(method: str, workdir: Path, reynolds: float = 1000.0, end_time: float = 2.0,
         cells=(100, 25)) -> CheckResult:
     case = paper_case(reynolds)
@@ -61,12 +57,6 @@ def run(method: str, workdir: Path, reynolds: float = 1000.0, end_time: float = 
         "reynolds": reynolds,
     }
     return result
-
-
-def escaped_mass(case_dir: Path) -> float:
-    """Mass that left through the outlet [kg], from the cloud's last report in the log."""
-    found = _ESCAPE.findall((Path(case_dir) / "log.fracturePICFoam").read_text())
-    return float(found[-1][1]) if found else 0.0
 
 
 def _mppic_balance(case, case_dir: Path, reynolds: float) -> CheckResult:
