@@ -482,6 +482,9 @@ def html_block(block: tuple, figures: dict[str, Path]) -> str:
         name = block[1]
         return (f'<figure><img src="{data_uri(figures[name])}" alt="{e(name)}">'
                 f"<figcaption>{e(FIGURE_CAPTIONS[name])}</figcaption></figure>")
+    if kind == "image":  # ("image", path, caption): any PNG, embedded
+        return (f'<figure><img src="{data_uri(block[1])}" alt="{e(block[1].stem)}">'
+                f"<figcaption>{e(block[2])}</figcaption></figure>")
     if kind == "definitions":
         items = "".join(f"<dt>{e(str(k))}</dt><dd>{e(str(v))}</dd>" for k, v in block[1].items())
         return f"<p>Definitions:</p><dl>{items}</dl>"
@@ -544,6 +547,8 @@ def md_block(block: tuple) -> str:
     if kind == "figure":
         name = block[1]
         return f"![{name}](figures/{name}.png)\n\n{FIGURE_CAPTIONS[name]}"
+    if kind == "image":
+        return f"![{block[1].stem}]({block[3] if len(block) > 3 else block[1].name})\n\n{block[2]}"
     if kind == "definitions":
         return "Definitions:\n\n" + "\n".join(f"- **{k}**: {v}" for k, v in block[1].items())
     if kind == "failure":
@@ -579,4 +584,26 @@ def build_report(out_dir: Path) -> Path:
     (out_dir / "report.md").write_text(render_markdown(res, secs), encoding="utf-8")
     index = out_dir / "index.html"
     index.write_text(render_html(res, secs, figures), encoding="utf-8")
+    return index
+
+
+def write_page(out_dir: Path, title: str, secs: list[Section], subtitle: str = "") -> Path:
+    """A standalone index.html + report.md from sections (for sweeps and validation);
+    ("image", path, caption, relative_path) blocks are embedded in the HTML."""
+    out_dir = Path(out_dir)
+    e = html.escape
+    parts = [f"<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\">"
+             f"<title>{e(title)}</title><style>{CSS}</style></head><body>",
+             f"<h1>{e(title)}</h1>"] + ([f"<p>{e(subtitle)}</p>"] if subtitle else [])
+    md = [f"# {title}"] + ([subtitle] if subtitle else [])
+    for sec in secs:
+        parts.append(f"<section><h2>{e(sec.title)}</h2>")
+        parts += [html_block(b, {}) for b in sec.blocks]
+        parts.append("</section>")
+        md.append(f"## {sec.title}")
+        md += [md_block(b) for b in sec.blocks]
+    parts.append("</body></html>\n")
+    (out_dir / "report.md").write_text("\n\n".join(md) + "\n", encoding="utf-8")
+    index = out_dir / "index.html"
+    index.write_text("\n".join(parts), encoding="utf-8")
     return index

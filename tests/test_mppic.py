@@ -85,8 +85,11 @@ def test_parcel_basis_follows_parcels_per_cell(paper_mass):
 def test_packing_guard_keeps_cells_near_close_packing(paper_mass):
     # The solver records each step's largest particle fraction before any cap. Without
     # the packing barrier and the capped particle stress, cells jumped to 0.96-3.4 and the
-    # run hung in particle tracking; with them the bank forms at close packing.
+    # run hung in particle tracking; with them alone cells still sat at 1.06-1.1 for
+    # seconds and peaked at 1.48 (100x25, Re 1000). The packing projection (parcels of a
+    # cell past close packing + 0.02 moved into free neighbours, upwards first) keeps
+    # every cell within one parcel of close packing.
     max_fraction = read_balance(paper_mass.case_dir)[:, 4]
     assert max_fraction.max() > 0.55  # a bank did form
-    assert np.median(max_fraction[max_fraction > 0.5]) < 0.7
-    assert max_fraction.max() < 1.5
+    assert np.median(max_fraction[max_fraction > 0.5]) < 0.65
+    assert max_fraction.max() < 0.7

@@ -107,6 +107,43 @@ volScalarField alphaP
 Info<< "Constructing kinematicCloud" << endl;
 basicKinematicMPPICCloud kinematicCloud("kinematicCloud", rho, U, mu, g);
 
+// Packing projection (packingProjection.H), kinematicCloudProperties
+// packingProjection { active; alphaPacked; tolerance; maxSweeps; }
+struct
+{
+    Switch active;
+    scalar alphaPacked;
+    scalar tolerance;
+    label maxSweeps;
+} projection;
+{
+    const dictionary& dict =
+        kinematicCloud.particleProperties().subOrEmptyDict("packingProjection");
+    projection.active = dict.getOrDefault<Switch>("active", false);
+    projection.alphaPacked =
+        projection.active ? dict.get<scalar>("alphaPacked") : scalar(1);
+    projection.tolerance = dict.getOrDefault<scalar>("tolerance", 0.02);
+    projection.maxSweeps = dict.getOrDefault<label>("maxSweeps", 50);
+    if
+    (
+        projection.active
+     && !(projection.alphaPacked > 0 && projection.alphaPacked < 1
+       && projection.tolerance >= 0 && projection.maxSweeps > 0)
+    )
+    {
+        FatalIOErrorInFunction(dict)
+            << "packingProjection needs 0 < alphaPacked < 1, tolerance >= 0, "
+            << "maxSweeps > 0" << exit(FatalIOError);
+    }
+    Info<< "Packing projection: " << (projection.active ? "on" : "off");
+    if (projection.active)
+    {
+        Info<< ", cells above " << projection.alphaPacked + projection.tolerance
+            << " are brought back to " << projection.alphaPacked;
+    }
+    Info<< nl << endl;
+}
+
 // Largest particle fraction of a cell this step, before the cap (balance file).
 scalar thetaMax = 0;
 

@@ -20,8 +20,10 @@ Description
     implicit packing with the Harris-Crighton particle stress, rebound walls,
     escape through the outlet.
 
-    Guards: the particle volume fraction is capped (alphaP <= 1 -
-    minFluidFraction) before it enters the fluid equations, and the proppant
+    Guards: a packing projection moves parcels out of any cell past close
+    packing into free neighbours, upwards first (packingProjection.H); the
+    particle volume fraction is capped (alphaP <= 1 - minFluidFraction)
+    before it enters the fluid equations, and the proppant
     balance (mass in the slot, injected, escaped) is written every step to
     postProcessing/proppantBalance/0/proppantBalance.dat.
 
@@ -58,6 +60,8 @@ int main(int argc, char *argv[])
 
         Info<< "Evolving " << kinematicCloud.name() << endl;
         kinematicCloud.evolve();
+
+        #include "packingProjection.H"
 
         #include "updatePhaseFraction.H"
 
