@@ -18,7 +18,7 @@ SUBCOMMANDS = {
     "sweep": "run both methods over a list of Reynolds numbers",
     "doctor": "show OpenFOAM, solver build, Python and rendering status",
 }
-SUBCOMMANDS_AVAILABLE = {"run", "verify", "report", "compare", "doctor"}
+SUBCOMMANDS_AVAILABLE = set(SUBCOMMANDS)
 METHOD_CHOICES = ("concentration", "mppic")
 
 
@@ -58,6 +58,8 @@ def _add_verify(p: argparse.ArgumentParser) -> None:
     p.add_argument("--diameter", type=_positive, metavar="D", help="particle diameter [m]")
     p.add_argument("--concentration", type=float, metavar="C0",
                    help="particle volume fraction of the suspension")
+    p.add_argument("--scheme", choices=("WENO5", "vanLeer", "upwind"),
+                   help="advection check: the div(phiS,C) scheme (default WENO5)")
     p.add_argument("--out", type=Path, metavar="DIR", help="work folder (default under reports/verify/)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
@@ -77,6 +79,46 @@ def _add_compare(p: argparse.ArgumentParser) -> None:
     p.add_argument("--force", action="store_true", help="replace an existing report folder")
 
 
+def _reynolds_list(text: str) -> list[float]:
+    try:
+        values = [float(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected comma-separated numbers, got {text!r}")
+    if not values or any(not (0 < v <= 1e7) for v in values):
+        raise argparse.ArgumentTypeError(f"Reynolds numbers must be in (0, 1e7], got {text!r}")
+    return sorted(set(values))
+
+
+def _add_validate(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--quick", action="store_true",
+                   help="coarse grids and short times (what make test runs)")
+    p.add_argument("--out", type=Path, metavar="DIR",
+                   help="output folder (default reports/validate-<time>)")
+    p.add_argument("--force", action="store_true", help="replace an existing output folder")
+    p.add_argument("--quiet", action="store_true", help="no progress display")
+    p.add_argument("--watchdog", type=_positive, default=300.0, metavar="S")
+
+
+def _add_sweep(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--re", type=_reynolds_list, required=True, metavar="LIST",
+                   help="comma-separated Reynolds numbers, e.g. 10,30,100,300,1000")
+    p.add_argument("--case", metavar="FILE", help="base case file (default: the paper case)")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                   help="override any case parameter (repeatable)")
+    p.add_argument("--end-time", type=_positive, metavar="T", help="simulated time [s]")
+    p.add_argument("--cells", type=int, nargs=2, metavar=("NX", "NY"), help="mesh cells")
+    p.add_argument("--threshold", type=_positive, metavar="D",
+                   help="method-difference threshold for the crossover (default 0.02)")
+    p.add_argument("--uncertainty", type=float, metavar="U",
+                   help="relative uncertainty of the difference (default: a grid study at the "
+                        "Re nearest the crossover; give 0 to skip it)")
+    p.add_argument("--out", type=Path, metavar="DIR",
+                   help="output folder (default reports/sweep-<time>)")
+    p.add_argument("--force", action="store_true", help="replace an existing output folder")
+    p.add_argument("--quiet", action="store_true", help="no progress display")
+    p.add_argument("--watchdog", type=_positive, default=300.0, metavar="S")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="harness",
@@ -94,6 +136,10 @@ def build_parser() -> argparse.ArgumentParser:
             _add_report(p)
         elif name == "compare":
             _add_compare(p)
+        elif name == "validate":
+            _add_validate(p)
+        elif name == "sweep":
+            _add_sweep(p)
     return parser
 
 
@@ -163,6 +209,51 @@ def _cmd_compare(args) -> int:
     return 0
 
 
+def _cmd_validate(args) -> int:
+    import time
+
+    from .config import REPO_ROOT
+    from .pipeline import prepare_run_dir
+    from .validate import validate
+
+    out = args.out or REPO_ROOT / "reports" / f"validate-{time.strftime('%Y%m%d-%H%M%S')}"
+    out = prepare_run_dir(out, args.force)
+    v, index = validate(out, quick=args.quick, quiet=args.quiet, watchdog=args.watchdog)
+    for r in v.failures:
+        print(f"FAIL {r.name}: measured {r.measured}, expected {r.expected}, "
+              f"rel. error {r.rel_error} (tolerance {r.tolerance}) {r.note}")
+    print(f"validation ({v.mode}) {'passed' if v.passed else 'FAILED'}: "
+          f"{len(v.rows) - len(v.failures)}/{len(v.rows)} rows ok in {v.runtime_s:.0f} s")
+    print(f"report: {index}")
+    return 0 if v.passed else 1
+
+
+def _cmd_sweep(args) -> int:
+    import time
+
+    from . import sweep
+    from .config import REPO_ROOT
+    from .pipeline import prepare_run_dir
+
+    case = _case_from_args(argparse.Namespace(case=args.case, re=None, set=args.set,
+                                              end_time=args.end_time, cells=args.cells))
+    out = args.out or REPO_ROOT / "reports" / f"sweep-{time.strftime('%Y%m%d-%H%M%S')}"
+    out = prepare_run_dir(out, args.force)
+    result, index = sweep.sweep(case, args.re, out, args.quiet, args.watchdog,
+                                threshold=args.threshold or sweep.DIFFERENCE_THRESHOLD,
+                                relative_uncertainty=args.uncertainty)
+    print(result.table.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+    cross = "none in range" if result.crossover is None else f"Re {result.crossover:.3g}"
+    lo, hi = result.crossover_range
+    def show(v):
+        return "beyond the swept range" if v is None else f"{v:.3g}"
+
+    band = "" if lo is None and hi is None else f" (with its uncertainty: {show(lo)} to {show(hi)})"
+    print(f"crossover of the method difference through {result.threshold:g}: {cross}{band}")
+    print(f"report: {index}")
+    return 0 if not result.failed else 1
+
+
 def _distinct_names(a: Path, b: Path) -> tuple[str, str]:
     a, b = Path(a).resolve(), Path(b).resolve()
     for depth in range(1, len(a.parts)):
@@ -173,7 +264,7 @@ def _distinct_names(a: Path, b: Path) -> tuple[str, str]:
 
 
 def _cmd_verify(args) -> int:
-    from .verify import core, gravity_current, hele_shaw, mass, rest, settling
+    from .verify import advection, core, gravity_current, hele_shaw, mass, rest, settling
 
     workdir = args.out or core.default_workdir(args.check, args.method)
     kwargs = {}
@@ -184,8 +275,17 @@ def _cmd_verify(args) -> int:
             kwargs["diameter"] = args.diameter
         if args.concentration is not None:
             kwargs["concentration"] = args.concentration
+    if args.scheme is not None:
+        if args.check != "advection":
+            raise HarnessError(f"--scheme applies to the advection check, not {args.check}")
+        kwargs["scheme"] = args.scheme
     modules = {"hele-shaw": hele_shaw, "settling": settling, "gravity-current": gravity_current,
-               "mass": mass, "rest": rest}
+               "mass": mass, "rest": rest, "advection": advection}
+    if args.check == "advection":
+        if args.method != "concentration":
+            raise NotYetAvailable("`verify advection` is for the concentration method")
+        if "viscosity" in kwargs:
+            raise HarnessError("--viscosity does not apply to the advection check")
     if args.method == "mppic" and args.check in ("gravity-current", "rest"):
         raise NotYetAvailable(f"`verify {args.check}` is for the concentration method; the "
                               "MP-PIC checks are hele-shaw, settling and mass")
@@ -217,6 +317,10 @@ def main(argv: list[str] | None = None) -> int:
             return _cmd_report(args)
         if args.command == "compare":
             return _cmd_compare(args)
+        if args.command == "validate":
+            return _cmd_validate(args)
+        if args.command == "sweep":
+            return _cmd_sweep(args)
         return _cmd_verify(args)
     except HarnessError as exc:
         print(f"harness: error: {exc}", file=sys.stderr)

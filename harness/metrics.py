@@ -18,6 +18,11 @@ SLURRY_FRACTION = 0.5
 FRONT_BAND = 0.1
 #: A bank face is fitted where the column height lies in this range of the crest height.
 FACE_RANGE = (0.1, 0.9)
+#: Half-width (cells) of the box average behind the smoothed difference: MP-PIC's cell
+#: fraction carries parcel noise (relative 1/sqrt(parcels per cell), about 0.3 at 10), which
+#: alone makes mean |C - alpha_p| about 0.02 where the methods agree (Re 10); a 3 x 3 average
+#: cuts that floor to about 0.008.
+SMOOTHING_HALF_WIDTH = 1
 
 DEFINITIONS = {
     "slurry": f"cells with particle fraction >= {SLURRY_FRACTION} x the inlet concentration",
@@ -40,6 +45,10 @@ DEFINITIONS = {
     "mean_abs_difference": "area-weighted mean |fraction A - fraction B| over the whole slot",
     "bank_mean_abs_difference": "the same over the cells that either method has in its bank",
     "suspended_mean_abs_difference": "the same over the cells that either method has suspended",
+    "smoothed_mean_abs_difference": f"mean |A - B| of the two fields each averaged over "
+                                    f"{2 * SMOOTHING_HALF_WIDTH + 1} x "
+                                    f"{2 * SMOOTHING_HALF_WIDTH + 1} cells (edges replicated): "
+                                    f"the difference without most of the MP-PIC parcel noise",
 }
 __doc__ += "\n".join(f"- {k}: {v}" for k, v in DEFINITIONS.items())
 
@@ -132,6 +141,17 @@ def measure(c: np.ndarray, grid: Grid, close_packing: float, threshold: float,
     }
 
 
+def box_average(c: np.ndarray, half_width: int = SMOOTHING_HALF_WIDTH) -> np.ndarray:
+    """Mean over the (2k+1) x (2k+1) cells around each cell, edge cells replicated."""
+    k = half_width
+    if k <= 0:
+        return c
+    padded = np.pad(c, k, mode="edge")
+    n = 2 * k + 1
+    return sum(padded[i:i + c.shape[0], j:j + c.shape[1]]
+               for i in range(n) for j in range(n)) / n**2
+
+
 def difference(a: np.ndarray, b: np.ndarray, close_packing: float,
                threshold: float) -> dict[str, float]:
     """Area-weighted mean |a - b| over the slot, the bank cells and the suspended cells
@@ -148,4 +168,5 @@ def difference(a: np.ndarray, b: np.ndarray, close_packing: float,
         "suspended_mean_abs_difference": mean_over(
             suspended_mask(a, threshold, close_packing)
             | suspended_mask(b, threshold, close_packing)),
+        "smoothed_mean_abs_difference": float(np.abs(box_average(a) - box_average(b)).mean()),
     }

@@ -47,6 +47,7 @@ DIFFERENCE_COLUMNS = {
     "mean_abs_difference": ("mean |A - B|, whole slot", "-"),
     "bank_mean_abs_difference": ("mean |A - B|, bank cells", "-"),
     "suspended_mean_abs_difference": ("mean |A - B|, suspended cells", "-"),
+    "smoothed_mean_abs_difference": ("mean |A - B|, 3 x 3-averaged fields", "-"),
 }
 
 CSS = """

@@ -104,3 +104,17 @@ def test_difference_is_zero_for_equal_fields_and_exact_for_a_shift():
     assert d["mean_abs_difference"] == pytest.approx(0.2 * 10 / GRID.nx)
     # suspended cells of either: the 60 columns; 10 of them differ by 0.2
     assert d["suspended_mean_abs_difference"] == pytest.approx(0.2 * 10 / 60)
+
+
+def test_smoothed_difference_removes_most_parcel_noise_but_keeps_real_differences():
+    rng = np.random.default_rng(1)
+    a = step_front(0.5, 0.5)
+    noisy = a * (1 + 0.3 * rng.standard_normal(a.shape))  # 10 parcels per cell
+    d = metrics.difference(a, noisy, CCP, THRESHOLD)
+    assert d["mean_abs_difference"] > 0.02
+    assert d["smoothed_mean_abs_difference"] < 0.45 * d["mean_abs_difference"]
+    shifted = metrics.difference(a, step_front(0.6, 0.6), CCP, THRESHOLD)
+    # a front 10 columns further: the box average spreads but keeps the difference
+    assert shifted["smoothed_mean_abs_difference"] == pytest.approx(0.2 * 10 / GRID.nx,
+                                                                     rel=1e-12)
+    assert np.allclose(metrics.box_average(np.full((5, 7), 0.3)), 0.3)
