@@ -7,10 +7,13 @@ the same mesh, same time step and number of steps, measured in one run (not a ti
 
 The stock case transports T with the inlet slurry velocity (Gauss vanLeer, PBiCGStab,
 tolerance 1e-12): scalarTransportFoam's whole work per step is one implicit scalar solve.
-Per-step cost = (wall time of N steps - wall time of 1 step) / (N - 1) for each solver, so
-start-up and mesh reading are left out; both solvers run in this one benchmark run, the
-pair --repeat times, alternating, each solver's fastest run counting (a shared 2-core
-machine jitters single runs by tens of per cent).
+Ours runs the same convection scheme by default (vanLeer, forward Euler; --scheme WENO5
+measures the paper default, WENO5 with SSP-RK3 and the bounds limiter).
+Per-step cost = the time loop's own timer (OpenFOAM's profiling, trigger `time.run()`) over
+its N steps, so start-up and mesh reading are left out (wall-time differences of whole runs
+were dominated by the start-up jitter of the 0.2 s stock run); both solvers run in
+this one benchmark run, the pair --repeat times, alternating, each solver's fastest run
+counting.
 """
 
 from __future__ import annotations
@@ -19,8 +22,9 @@ import argparse
 import json
 import shutil
 import tempfile
-import time
 from pathlib import Path
+
+from foamlib import FoamFile
 
 from harness.config import paper_case
 from harness.openfoam import Toolchain
@@ -77,30 +81,35 @@ SIMPLE { nNonOrthogonalCorrectors 0; }
 """),
 }
 
-def timed_run(app: str, case_dir: Path, steps: int, dt: float, toolchain: Toolchain) -> float:
-    """Wall time of `steps` steps of app in case_dir, from the initial fields."""
-    for d in case_dir.iterdir():
-        if d.is_dir() and d.name not in ("0", "0.orig", "constant", "system"):
-            shutil.rmtree(d)
-    toolchain.run(["foamDictionary", "-entry", "endTime", "-set", repr(steps * dt),
-                   "constant/caseParameters"], cwd=case_dir, check=True)
-    toolchain.run(["foamDictionary", "-entry", "writeInterval", "-set", repr(steps * dt),
-                   "constant/caseParameters"], cwd=case_dir, check=True)
-    start = time.perf_counter()
-    out = toolchain.run([app], cwd=case_dir)
-    elapsed = time.perf_counter() - start
-    if out.returncode != 0:
-        raise SystemExit(f"{app} failed in {case_dir}:\n{out.stdout[-2000:]}{out.stderr[-2000:]}")
-    return elapsed
+PROFILING = "\nprofiling { active true; cpuInfo false; memInfo false; sysInfo false; }\n"
 
 
 def per_step_cost(app: str, case_dir: Path, steps: int, dt: float, toolchain: Toolchain) -> float:
-    one = timed_run(app, case_dir, 1, dt, toolchain)
-    full = timed_run(app, case_dir, steps, dt, toolchain)
-    if full <= one:
-        raise SystemExit(f"{app}: {steps} steps took no longer than 1 ({full:.3f} s vs "
-                         f"{one:.3f} s): below the timer's resolution; use more steps")
-    return (full - one) / (steps - 1)
+    """Seconds per step of `steps` steps of app in case_dir from the initial fields: the time
+    loop's own timer (OpenFOAM profiling, trigger `time.run()`) over its calls, so start-up
+    and mesh reading are left out."""
+    for d in case_dir.iterdir():
+        if d.is_dir() and d.name not in ("0", "0.orig", "constant", "system"):
+            shutil.rmtree(d)
+    for entry in ("endTime", "writeInterval"):
+        toolchain.run(["foamDictionary", "-entry", entry, "-set", repr(steps * dt),
+                       "constant/caseParameters"], cwd=case_dir, check=True)
+    control = case_dir / "system" / "controlDict"
+    if "profiling" not in control.read_text():
+        control.write_text(control.read_text() + PROFILING)
+    out = toolchain.run([app], cwd=case_dir)
+    if out.returncode != 0:
+        raise SystemExit(f"{app} failed in {case_dir}:\n{out.stdout[-2000:]}{out.stderr[-2000:]}")
+    written = sorted((p for p in case_dir.glob("*/uniform/profiling")),
+                     key=lambda p: float(p.parts[-3]))
+    if not written:
+        raise SystemExit(f"{app}: no profiling written in {case_dir}")
+    triggers = FoamFile(written[-1])["profiling"]
+    loop = [triggers[k] for k in triggers
+            if str(triggers[k]["description"]).strip("\"").startswith("time.run()")]
+    if not loop or int(loop[0]["calls"]) != steps:
+        raise SystemExit(f"{app}: profiling of the time loop missing or not {steps} steps")
+    return float(loop[0]["totalTime"]) / steps
 
 
 def stock_case(ours: Path, dest: Path, toolchain: Toolchain) -> Path:
@@ -123,6 +132,8 @@ def main() -> None:
     ap.add_argument("--cells", type=int, nargs=2, default=(100, 25))
     ap.add_argument("--end-time", type=float, default=4.0)
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--scheme", default="vanLeer",
+                    help="our div(phiS,C) scheme (default vanLeer, as the stock case)")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
 
@@ -132,6 +143,8 @@ def main() -> None:
     case.set("cellsY", args.cells[1])
     case.set("endTime", args.end_time)
     case.set("writeInterval", args.end_time)
+    case.set("convectionScheme", args.scheme)
+    case.set("timeIntegration", "RK3" if args.scheme == "WENO5" else "Euler")
     with tempfile.TemporaryDirectory(prefix="bench-") as tmp:
         ours = render_case(case, "concentration", Path(tmp) / "concentration", toolchain)
         result = run_case(ours, toolchain=toolchain)  # mesh and initial fields via Allrun
@@ -147,6 +160,7 @@ def main() -> None:
         ours_cost, stock_cost = min(ours_runs), min(stock_runs)
     report = {
         "mesh": f"{args.cells[0]} x {args.cells[1]}", "reynolds": args.re, "steps": steps,
+        "scheme": args.scheme, "time_integration": case.parameters["timeIntegration"],
         "concentrationTransportFoam_s_per_step": ours_cost,
         "scalarTransportFoam_s_per_step": stock_cost,
         "ratio": ours_cost / stock_cost, "target_ratio": 3.0, "repeats": len(ours_runs),

@@ -80,11 +80,20 @@ PARAMETERS: dict[str, Spec] = {
     "endTime": Spec(4.0, "s", 1e-6, 1e6, "simulated time"),
     "deltaT": Spec(5e-3, "s", 1e-8, 10.0, "time step"),
     "writeInterval": Spec(0.5, "s", 1e-6, 1e6, "interval between written fields"),
-    "maxCourant": Spec(0.5, "", 1e-3, 1.0, "concentration Courant limit (sub-cycles above)"),
-    "timeIntegration": Spec("Euler", "", doc="explicit concentration update: forward Euler "
-                            "(TVD schemes) or SSP Runge-Kutta 3", choices=("Euler", "RK3")),
-    "convectionScheme": Spec("vanLeer", "", doc="face interpolation of C in div(phiS,C)",
-                             choices=("upwind", "vanLeer", "MUSCL", "limitedLinear 1", "Minmod")),
+    "maxCourant": Spec(0.5, "", 1e-3, 1.0, "concentration Courant limit (sub-cycles above); "
+                       "0.5 in OpenFOAM's cell sense (0.5 sum|phi| dt/V) is safe for WENO5 + "
+                       "SSP-RK3, and 1 is the bound the limiter's upwind step needs"),
+    "timeIntegration": Spec("RK3", "", doc="explicit concentration update: SSP Runge-Kutta 3 "
+                            "(required by WENO5) or forward Euler (TVD schemes)",
+                            choices=("RK3", "Euler")),
+    "convectionScheme": Spec("WENO5", "", doc="face interpolation of C in div(phiS,C)",
+                             choices=("upwind", "vanLeer", "MUSCL", "limitedLinear 1", "Minmod",
+                                      "WENO5")),
+    "boundedConvection": Spec("auto", "", doc="global-bounds flux limiter toward upwind "
+                              "(auto: on for WENO5)", choices=("auto", "on", "off")),
+    "flowModel": Spec("darcy", "", doc="slurry flux: darcy (pressure equation) or prescribed "
+                      "(from the initial Us field, no pressure solve; verification)",
+                      choices=("darcy", "prescribed")),
 }
 
 #: Parameters with their own ceilings tied to another parameter.
@@ -138,6 +147,13 @@ class Case:
     description: str = ""
     parameters: dict[str, Any] = field(default_factory=lambda: {k: s.default for k, s in PARAMETERS.items()})
     closed: bool = False  # closed box (walls all round) instead of inlet/outlet
+    periodic: bool = False  # doubly periodic box (cyclic left/right, top/bottom)
+    #: (low, high) of the bounded-convection limiter; None: the solver's rule ([0, Ccp] with
+    #: settling, else the range of the initial and boundary values)
+    convection_bounds: tuple[float, float] | None = None
+    #: initial fields written into 0.orig by the renderer instead of the uniform values
+    #: (verification): "C" -> cell values (cell = ix + nx iy), "Us" -> one vector
+    initial_fields: dict[str, Any] = field(default_factory=dict)
     regions: list[Region] = field(default_factory=list)
 
     # -- building -----------------------------------------------------------------------------
@@ -180,6 +196,13 @@ class Case:
                     f"parameter '{name}' = {p[name]!r} must be below closePacking = "
                     f"{p['closePacking']!r} (allowed: [0, closePacking))"
                 )
+        if p["convectionScheme"] == "WENO5" and p["timeIntegration"] != "RK3":
+            raise HarnessError(
+                "convectionScheme WENO5 needs timeIntegration RK3 (SSP Runge-Kutta 3; forward "
+                "Euler is unstable with WENO5); allowed with Euler: upwind, vanLeer, MUSCL, "
+                "limitedLinear 1, Minmod")
+        if self.closed and self.periodic:
+            raise HarnessError("a case is either closed or periodic, not both")
         if p["packingCutoffWidth"] >= p["closePacking"]:
             raise HarnessError("parameter 'packingCutoffWidth' must be below closePacking")
         if p["writeInterval"] < p["deltaT"]:
@@ -214,12 +237,13 @@ def load_case(path: str | Path) -> Case:
         data = tomllib.loads(path.read_text())
     except tomllib.TOMLDecodeError as exc:
         raise HarnessError(f"case file {path}: {exc}") from None
-    allowed = {"description", "reynolds", "closed", "parameters", "regions"}
+    allowed = {"description", "reynolds", "closed", "periodic", "parameters", "regions"}
     unknown = set(data) - allowed
     if unknown:
         raise HarnessError(f"case file {path}: unknown keys {sorted(unknown)}; allowed: {sorted(allowed)}")
     case = Case(name=path.stem, description=data.get("description", ""),
-                closed=bool(data.get("closed", False)))
+                closed=bool(data.get("closed", False)),
+                periodic=bool(data.get("periodic", False)))
     for name, value in data.get("parameters", {}).items():
         case.set(name, value)
     if "reynolds" in data:

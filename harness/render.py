@@ -58,6 +58,26 @@ def initial_parcel_groups(case: Case) -> list[dict]:
     return groups
 
 
+def initial_field_text(case: Case) -> dict[str, str]:
+    """OpenFOAM text of the case's explicit initial fields (Case.initial_fields): a scalar
+    field as a nonuniform list of cell values, a vector as a uniform value."""
+    p = case.parameters
+    text = {}
+    for name, values in case.initial_fields.items():
+        values = np.asarray(values, dtype=float)
+        if values.shape == (3,):
+            text[name] = "uniform (" + " ".join(f"{v!r}" for v in values.tolist()) + ")"
+            continue
+        if values.ndim != 1 or values.size != p["cellsX"] * p["cellsY"]:
+            raise HarnessError(f"initial field {name}: {values.size} values for "
+                               f"{p['cellsX']} x {p['cellsY']} cells")
+        if not np.all(np.isfinite(values)):
+            raise HarnessError(f"initial field {name} has non-finite values")
+        body = "\n".join(f"{v:.17g}" for v in values.tolist())
+        text[name] = f"nonuniform List<scalar>\n{values.size}\n(\n{body}\n)"
+    return text
+
+
 def _environment() -> jinja2.Environment:
     return jinja2.Environment(
         loader=jinja2.FileSystemLoader(str(TEMPLATES)),
@@ -99,6 +119,7 @@ def render_case(case: Case, method: str, dest: Path, toolchain: Toolchain | None
         "toolchain": toolchain,
         "initial_parcels": initial_parcel_groups(case) if method == "mppic" else [],
     }
+    context["initial_field_text"] = initial_field_text(case)
     dest.mkdir(parents=True, exist_ok=True)
     for rel, src in _sources(method).items():
         out = dest / rel

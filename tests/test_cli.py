@@ -13,10 +13,13 @@ def test_help_lists_the_subcommands():
         assert name in out
 
 
-@pytest.mark.parametrize("name", sorted(set(SUBCOMMANDS) - SUBCOMMANDS_AVAILABLE))
-def test_unfinished_subcommands_say_so_and_exit_2(name, capsys):
-    assert main([name]) == 2
-    assert "not available yet" in capsys.readouterr().err
+def test_every_subcommand_is_available():
+    assert SUBCOMMANDS_AVAILABLE == set(SUBCOMMANDS)
+
+
+def test_bad_reynolds_list_is_refused_clearly():
+    out = run_cli("sweep", "--re", "10,-3")
+    assert out.returncode == 2 and "Reynolds numbers must be in (0, 1e7]" in out.stderr
 
 
 def test_doctor_passes_on_a_set_up_machine(capsys):

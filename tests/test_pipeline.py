@@ -124,3 +124,24 @@ def test_compare_reports_two_finished_cases(finished_run, tmp_path):
     table = pd.read_csv(tmp_path / "cmp" / "results" / "metrics.csv")
     assert set(table.label) == {"Euler", "Lagrange"}
     assert (tmp_path / "cmp" / "index.html").is_file()
+
+
+def test_progress_redraws_one_line_per_solver_on_a_terminal():
+    import io
+
+    from harness.runner import Progress
+
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+
+    out = Terminal()
+    printer = pipeline.ProgressPrinter(out)
+    printer(Progress("concentrationTransportFoam", 1.0, 4.0, 2.0))
+    printer(Progress("fracturePICFoam", 2.0, 4.0, 10.0))
+    printer(Progress("concentrationTransportFoam", 4.0, 4.0, 3.0))
+    text = out.getvalue()
+    # the third update moves up two lines and redraws both bars
+    assert text.count("\x1b[2F") == 1 and text.count("\x1b[1F") == 1
+    last = text.rsplit("\x1b[2F", 1)[1]
+    assert "100.0%" in last and "50.0%" in last and "remaining 10 s" in last

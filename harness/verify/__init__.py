@@ -7,4 +7,4 @@ tolerance and passed.
 
 from .core import CheckResult  # noqa: F401
 
-CHECKS = ("hele-shaw", "settling", "gravity-current", "mass", "rest")
+CHECKS = ("hele-shaw", "settling", "gravity-current", "mass", "rest", "advection")

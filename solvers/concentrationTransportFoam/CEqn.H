@@ -1,8 +1,14 @@
 // Concentration (Eq. 2): d(C w)/dt + div(C w u_p) = 0, with the particle flux
 // = C phiS (scheme div(phiS,C)) + the Godunov Kynch settling flux.
-// Explicit, sub-cycled on Courant: forward Euler (TVD for TVD schemes at
-// Courant <= 0.5) or the three-stage SSP Runge-Kutta of Shu & Osher (1988),
-// which WENO schemes need.
+// Explicit, sub-cycled on Courant (OpenFOAM's cell sense, 0.5 sum|phi| dt/V,
+// settling waves included; maxCourant 0.5 by default): forward Euler (TVD for
+// TVD schemes at Courant <= 0.5) or the three-stage SSP Runge-Kutta of Shu &
+// Osher (1988), which WENO5 needs (forced with WENO5). With boundedConvection
+// (auto: on for WENO5) every stage's flux is limited toward first-order
+// upwind so that the stage, a forward-Euler step, stays within the global
+// bounds [CLower, CUpper] (boundedFluxLimiter.H); the RK3 stages are convex
+// combinations of such steps, so the step stays within them too. The
+// upwind step the limiter falls back to is bounded for Courant <= 1.
 {
     // Courant number of the slurry flux plus the fastest settling wave.
     scalarField sumPhi(fvc::surfaceSum(mag(phiS))().primitiveField());
@@ -16,6 +22,11 @@
     const label nSub = max(1, label(std::ceil(CoNum/maxCourant)));
     const scalar dt = runTime.deltaTValue()/nSub;
 
+    // Cell capacity of the explicit update (V w/thickness) and the faces
+    // the bounded-flux limiter touched in this step.
+    const scalarField capacity(mesh.V().field()*apertureRatio.primitiveField());
+    label nLimitedFaces = 0;
+
     // Net proppant volume out through each patch in this step [m3].
     scalarField patchFlux(mesh.boundary().size(), 0);
 
@@ -26,9 +37,23 @@
         (
             fvc::flux(phiS, Ck, "div(phiS,C)")
         );
+        tmp<surfaceScalarField> tphiSettling;
         if (settlingOn)
         {
-            phiC += settling.faceFlux(Ck, gDotSf);
+            tphiSettling = settling.faceFlux(Ck, gDotSf);
+            phiC += tphiSettling();
+        }
+        if (boundedConvection)
+        {
+            // Each call is one forward-Euler step of size dt from Ck (every
+            // SSP-RK3 stage is): limit toward upwind + the same settling flux.
+            surfaceScalarField phiLow(phiS*upwindC.interpolate(Ck));
+            if (settlingOn)
+            {
+                phiLow += tphiSettling();
+            }
+            nLimitedFaces +=
+                limitFluxToBounds(phiC, phiLow, Ck, capacity, dt, CLower, CUpper);
         }
         forAll(patchFlux, patchi)
         {
@@ -79,5 +104,10 @@
 
     Info<< "C: min " << gMin(C.primitiveField()) << " max "
         << gMax(C.primitiveField()) << " Courant " << CoNum
-        << " sub-steps " << nSub << endl;
+        << " sub-steps " << nSub;
+    if (boundedConvection)
+    {
+        Info<< " limited faces " << returnReduce(nLimitedFaces, sumOp<label>());
+    }
+    Info<< endl;
 }

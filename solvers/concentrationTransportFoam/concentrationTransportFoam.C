@@ -20,8 +20,13 @@ Description
       3. concentration (Eq. 2) with particle flux = C phiS (convection
          scheme from fvSchemes, div(phiS,C)) plus the Godunov face flux of
          the Kynch settling flux C (1 - C) v(C) (kynchSettlingFlux), advanced
-         by the three-stage SSP Runge-Kutta scheme, sub-cycled to keep the
-         Courant number below maxCourant.
+         by the three-stage SSP Runge-Kutta scheme (or forward Euler for TVD
+         schemes), sub-cycled to keep the Courant number below maxCourant.
+         The default scheme is WENO5 (library proppantModels, convection/)
+         with the global-bounds flux limiter (boundedFluxLimiter).
+
+    flowModel prescribed (verification) skips step 2: phiS stays the flux
+    of the initial Us field.
 
     All parameters come from constant/caseParameters. The proppant balance
     (inventory, cumulative in and out, particle volume in m3) is written to
@@ -34,6 +39,8 @@ Description
 #include "fixedFluxPressureFvPatchScalarField.H"
 #include "proppantClosures.H"
 #include "kynchSettlingFlux.H"
+#include "upwind.H"
+#include "boundedFluxLimiter.H"
 
 int main(int argc, char *argv[])
 {
@@ -55,7 +62,10 @@ int main(int argc, char *argv[])
         ++runTime;
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        #include "pEqn.H"
+        if (!prescribedFlow)
+        {
+            #include "pEqn.H"
+        }
         #include "CEqn.H"
         #include "updateProperties.H"
         #include "writeBalance.H"

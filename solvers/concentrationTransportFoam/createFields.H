@@ -25,7 +25,61 @@ if (timeIntegration != "Euler" && timeIntegration != "RK3")
         << "timeIntegration " << timeIntegration << " is not one of Euler, RK3"
         << exit(FatalIOError);
 }
-const bool rungeKutta3(timeIntegration == "RK3");
+// WENO5 (div(phiS,C) Gauss WENO5) needs SSP-RK3: forward Euler is unstable
+// with a fifth-order upwind-biased reconstruction.
+bool WENO5Convection = false;
+OStringStream convectionName;
+{
+    const ITstream& divC = mesh.divScheme("div(phiS,C)");
+    forAll(divC, i)
+    {
+        if (divC[i].isWord() && divC[i].wordToken() == "WENO5")
+        {
+            WENO5Convection = true;
+        }
+        convectionName << (i ? " " : "") << divC[i];
+    }
+}
+if (WENO5Convection && timeIntegration != "RK3")
+{
+    WarningInFunction
+        << "div(phiS,C) is WENO5, which needs SSP Runge-Kutta 3: "
+        << "timeIntegration " << timeIntegration << " replaced by RK3" << endl;
+}
+const bool rungeKutta3(timeIntegration == "RK3" || WENO5Convection);
+
+// Flow model: darcy (the pressure equation gives phiS every step) or
+// prescribed (phiS from the initial Us field, no pressure solve: for
+// verification of the transport alone).
+const word flowModel(caseParameters.lookupOrDefault<word>("flowModel", "darcy"));
+if (flowModel != "darcy" && flowModel != "prescribed")
+{
+    FatalIOErrorInFunction(caseParameters)
+        << "flowModel " << flowModel << " is not one of darcy, prescribed"
+        << exit(FatalIOError);
+}
+const bool prescribedFlow(flowModel == "prescribed");
+
+// Global-bounds flux limiter (boundedFluxLimiter): auto = on for WENO5.
+const word boundedConvectionMode
+(
+    caseParameters.lookupOrDefault<word>("boundedConvection", "auto")
+);
+if
+(
+    boundedConvectionMode != "auto" && boundedConvectionMode != "on"
+ && boundedConvectionMode != "off"
+)
+{
+    FatalIOErrorInFunction(caseParameters)
+        << "boundedConvection " << boundedConvectionMode
+        << " is not one of auto, on, off" << exit(FatalIOError);
+}
+const bool boundedConvection
+(
+    boundedConvectionMode == "on"
+ || (boundedConvectionMode == "auto" && WENO5Convection)
+);
 if (maxCourant <= 0 || maxCourant > 1)
 {
     FatalIOErrorInFunction(caseParameters)
@@ -169,6 +223,47 @@ surfaceScalarField phiS
     (fvc::interpolate(Us) & mesh.Sf())*apertureRatioF
 );
 
+// First-order upwind face values of C: the low-order flux of the limiter.
+const upwind<scalar> upwindC(mesh, phiS);
+
+// Bounds of the limiter: convectionBounds (low high) if given; else [0, Ccp]
+// with settling (the bank packs to Ccp); without settling the maximum
+// principle of the initial data and the boundary values.
+scalar CLower = 0;
+scalar CUpper = closures.closePacking();
+if (caseParameters.found("convectionBounds"))
+{
+    const Pair<scalar> bounds(caseParameters.get<Pair<scalar>>("convectionBounds"));
+    CLower = bounds.first();
+    CUpper = bounds.second();
+}
+else if (!settlingOn)
+{
+    CLower = min(C.primitiveField());
+    CUpper = max(C.primitiveField());
+    forAll(C.boundaryField(), patchi)
+    {
+        const scalarField& Cb = C.boundaryField()[patchi];
+        if (Cb.size())
+        {
+            CLower = min(CLower, min(Cb));
+            CUpper = max(CUpper, max(Cb));
+        }
+    }
+    reduce(CLower, minOp<scalar>());
+    reduce(CUpper, maxOp<scalar>());
+}
+Info<< "Convection: " << (WENO5Convection ? word("WENO5") : word("div(phiS,C)"))
+    << " (" << convectionName.str().c_str() << ")"
+    << ", " << (rungeKutta3 ? "SSP-RK3" : "forward Euler")
+    << ", bounded-flux limiter "
+    << (boundedConvection ? "on" : "off");
+if (boundedConvection)
+{
+    Info<< " with global bounds [" << CLower << ", " << CUpper << "]";
+}
+Info<< "; flow " << flowModel << nl << endl;
+
 // Particle velocity u_p = u_s + (1 - C) v(C) g/|g| (Eq. 5), for output.
 volVectorField Up
 (
@@ -190,6 +285,7 @@ const scalar maxFinalResidual
 (
     pressureControls.get<scalar>("maxFinalResidual")
 );
+scalar p_rghLastInitialResidual = GREAT;
 
 // Each pressure solve starts from p_rgh extrapolated from the last steps
 // (order 0: the last pressure; 1: linear; 2: quadratic), so that the start

@@ -56,22 +56,30 @@
        *apertureRatio
     );
     pEqn.setReference(pRefCell, getRefCellValue(p_rgh, pRefCell));
-    // p_rgh (relTol) reduces the error of the extrapolated start by a fixed
-    // factor, which is what keeps a fluid at rest at rest. A poor start
-    // (initial fields, a sudden change) continues to p_rghFinal's tolerance;
-    // otherwise a solve left above maxFinalResidual continues to it: in
-    // near-static states a small absolute error drives a flow comparable
-    // with the settling.
-    const SolverPerformance<scalar> sp(pEqn.solve(mesh.solver(p_rgh.select(false))));
+    // One solve to the tighter of maxFinalResidual and relTol (p_rgh) times
+    // the last step's initial residual (the start error changes slowly from
+    // step to step), never below p_rgh's own tolerance: the relative part
+    // keeps a fluid at rest at rest, the absolute floor matters where a small
+    // error drives a flow comparable with the settling (near-static states).
+    // A poor start (initial fields, a sudden change) continues to p_rghFinal.
+    dictionary controls(mesh.solver(p_rgh.select(false)));
+    const scalar floorTolerance = controls.get<scalar>("tolerance");
+    const scalar reduction = controls.get<scalar>("relTol");
+    controls.set
+    (
+        "tolerance",
+        max
+        (
+            min(maxFinalResidual, reduction*p_rghLastInitialResidual),
+            floorTolerance
+        )
+    );
+    controls.set("relTol", 0);
+    const SolverPerformance<scalar> sp(pEqn.solve(controls));
+    p_rghLastInitialResidual = sp.initialResidual();
     if (sp.initialResidual() > fullSolveAboveResidual)
     {
         pEqn.solve(mesh.solver(p_rgh.select(true)));
-    }
-    else if (sp.finalResidual() > maxFinalResidual)
-    {
-        dictionary controls(mesh.solver(p_rgh.select(true)));
-        controls.set("tolerance", maxFinalResidual);
-        pEqn.solve(controls);
     }
 
     phiS = phig - pEqn.flux();

@@ -1,0 +1,158 @@
+#!/usr/bin/env python3
+"""Cost per time step of WENO5 (+ SSP-RK3 + the bounded-flux limiter) against vanLeer with
+forward Euler and vanLeer with SSP-RK3 on the paper case, and what WENO5 changes in its
+results at 4 s, measured in one run (not a timed test).
+
+    .venv/bin/python benchmarks/weno_cost.py [--re 1000] [--cells 100 25] [--end-time 4]
+        [--repeat 3] [--json]
+
+Per-step cost = (wall time of N steps - wall time of 1 step) / (N - 1) for each variant, so
+start-up and mesh reading are left out; the variants run alternately --repeat times and each
+variant's fastest run counts (a shared 2-core machine jitters single runs by tens of per
+cent). The full runs (written every end-time/4) are measured with harness.metrics.measure
+(bottom/top front at the slurry threshold, bank height), and the end fields compared (L1).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import tempfile
+import time
+from pathlib import Path
+
+from harness import metrics
+from harness.config import paper_case
+from harness.fields import read_field, read_grid, time_names
+from harness.openfoam import Toolchain
+from harness.render import render_case
+from harness.runner import run_case
+
+VARIANTS = {
+    "WENO5+RK3+limiter": {"convectionScheme": "WENO5", "timeIntegration": "RK3"},
+    "vanLeer+Euler": {"convectionScheme": "vanLeer", "timeIntegration": "Euler"},
+    "vanLeer+RK3": {"convectionScheme": "vanLeer", "timeIntegration": "RK3"},
+}
+APP = "concentrationTransportFoam"
+
+
+def set_entry(case_dir: Path, entry: str, value: str, toolchain: Toolchain) -> None:
+    toolchain.run(["foamDictionary", "-entry", entry, "-set", value,
+                   "constant/caseParameters"], cwd=case_dir, check=True)
+
+
+def timed_run(case_dir: Path, steps: int, dt: float, toolchain: Toolchain) -> float:
+    """Wall time of `steps` steps from the initial fields (written at the end only)."""
+    for d in case_dir.iterdir():
+        if d.is_dir() and d.name not in ("0", "0.orig", "constant", "system"):
+            shutil.rmtree(d)
+    shutil.rmtree(case_dir / "postProcessing", ignore_errors=True)
+    set_entry(case_dir, "endTime", repr(steps * dt), toolchain)
+    set_entry(case_dir, "writeInterval", repr(steps * dt), toolchain)
+    start = time.perf_counter()
+    out = toolchain.run([APP], cwd=case_dir)
+    elapsed = time.perf_counter() - start
+    if out.returncode != 0:
+        raise SystemExit(f"{APP} failed in {case_dir}:\n{out.stdout[-2000:]}{out.stderr[-2000:]}")
+    return elapsed
+
+
+def per_step_cost(case_dir: Path, steps: int, dt: float, toolchain: Toolchain) -> float:
+    one = timed_run(case_dir, 1, dt, toolchain)
+    full = timed_run(case_dir, steps, dt, toolchain)
+    if full <= one:
+        raise SystemExit(f"{case_dir.name}: {steps} steps took no longer than 1 step")
+    return (full - one) / (steps - 1)
+
+
+KEYS = ("bottom_front", "top_front", "bank_height_max", "bank_height_mean", "bank_area",
+        "inventory")
+
+
+def fronts(case_dir: Path, close_packing: float, inlet: float) -> dict:
+    """metrics.measure at every written time after 0 (the last one is the end time)."""
+    grid = read_grid(case_dir)
+    out = {}
+    for t in time_names(case_dir)[1:]:
+        c = read_field(case_dir, t, "C", grid)
+        m = metrics.measure(c, grid, close_packing, metrics.slurry_threshold(inlet))
+        out[t] = {k: m[k] for k in KEYS}
+    return out
+
+
+def field_difference(a: Path, b: Path) -> float:
+    """L1 difference of the two C fields at the end, relative to the L1 norm of b's."""
+    grid = read_grid(a)
+    t = time_names(a)[-1]
+    ca, cb = read_field(a, t, "C", grid), read_field(b, t, "C", grid)
+    return float(abs(ca - cb).sum() / abs(cb).sum())
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--re", type=float, default=1000.0)
+    ap.add_argument("--cells", type=int, nargs=2, default=(100, 25))
+    ap.add_argument("--end-time", type=float, default=4.0)
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--json", action="store_true")
+    args = ap.parse_args()
+
+    toolchain = Toolchain.locate()
+    report: dict = {"mesh": f"{args.cells[0]} x {args.cells[1]}", "reynolds": args.re}
+    with tempfile.TemporaryDirectory(prefix="bench-weno-") as tmp:
+        dirs = {}
+        for name, settings in VARIANTS.items():
+            case = paper_case(args.re)
+            for key, value in {"cellsX": args.cells[0], "cellsY": args.cells[1],
+                               "endTime": args.end_time,
+                               "writeInterval": args.end_time / 4,
+                               **settings}.items():
+                case.set(key, value)
+            dest = Path(tmp) / name.replace("+", "-")
+            render_case(case, "concentration", dest, toolchain)
+            result = run_case(dest, toolchain=toolchain)  # mesh, initial fields, full run
+            if not result.ok:
+                raise SystemExit(result.message)
+            dirs[name] = dest
+        p = case.parameters
+        report["results"] = {
+            name: fronts(dirs[name], p["closePacking"], p["inletConcentration"])
+            for name in ("WENO5+RK3+limiter", "vanLeer+Euler", "vanLeer+RK3")}
+        report["l1_difference_WENO5_vs_vanLeer_Euler_at_end"] = field_difference(
+            dirs["WENO5+RK3+limiter"], dirs["vanLeer+Euler"])
+        report["l1_difference_vanLeer_RK3_vs_Euler_at_end"] = field_difference(
+            dirs["vanLeer+RK3"], dirs["vanLeer+Euler"])
+
+        dt = p["deltaT"]
+        steps = int(round(args.end_time / dt))
+        runs: dict[str, list[float]] = {name: [] for name in VARIANTS}
+        for _ in range(max(1, args.repeat)):
+            for name, case_dir in dirs.items():
+                runs[name].append(per_step_cost(case_dir, steps, dt, toolchain))
+    cost = {name: min(r) for name, r in runs.items()}
+    report.update({
+        "steps": steps, "repeats": max(1, args.repeat),
+        "s_per_step": cost,
+        "ratio_WENO5_to_vanLeer_Euler": cost["WENO5+RK3+limiter"] / cost["vanLeer+Euler"],
+        "ratio_WENO5_to_vanLeer_RK3": cost["WENO5+RK3+limiter"] / cost["vanLeer+RK3"],
+        "ratio_vanLeer_RK3_to_Euler": cost["vanLeer+RK3"] / cost["vanLeer+Euler"],
+        "s_per_step_per_run": runs,
+    })
+    if args.json:
+        print(json.dumps(report, indent=2))
+        return
+    for name, c in cost.items():
+        print(f"{name:20s} {c * 1e3:8.3f} ms/step")
+    for key in ("ratio_WENO5_to_vanLeer_Euler", "ratio_WENO5_to_vanLeer_RK3",
+                "ratio_vanLeer_RK3_to_Euler"):
+        print(f"{key:30s} {report[key]:.3f}")
+    for name, by_time in report["results"].items():
+        for t, m in by_time.items():
+            print(f"{name:20s} t={t} s: bottom front {m['bottom_front']:.4f} m, top front "
+                  f"{m['top_front']:.4f} m, bank height max {m['bank_height_max']:.4f} m, "
+                  f"mean {m['bank_height_mean']:.4f} m")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,134 @@
+/*---------------------------------------------------------------------------*\
+    proppant-harness: global-bounds flux limiter (see boundedFluxLimiter.H).
+\*---------------------------------------------------------------------------*/
+
+#include "boundedFluxLimiter.H"
+#include "calculatedFvPatchFields.H"
+
+Foam::label Foam::limitFluxToBounds
+(
+    surfaceScalarField& phiHigh,
+    const surfaceScalarField& phiLow,
+    const volScalarField& C,
+    const scalarField& capacity,
+    const scalar dt,
+    const scalar lower,
+    const scalar upper
+)
+{
+    const fvMesh& mesh = C.mesh();
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    const label nCells = mesh.nCells();
+
+    // Net low-order outflow, and the anti-diffusive increments of C, per cell.
+    scalarField lowOut(nCells, 0);
+    scalarField Pplus(nCells, 0);
+    scalarField Pminus(nCells, 0);
+
+    const scalarField& phiLI = phiLow.primitiveField();
+    scalarField& phiHI = phiHigh.primitiveFieldRef();
+    forAll(phiHI, facei)
+    {
+        const label P = own[facei];
+        const label N = nei[facei];
+        lowOut[P] += phiLI[facei];
+        lowOut[N] -= phiLI[facei];
+        const scalar A = phiHI[facei] - phiLI[facei];
+        // A > 0 takes from P and gives to N
+        Pminus[P] -= max(A, 0)/capacity[P];
+        Pplus[P] += max(-A, 0)/capacity[P];
+        Pplus[N] += max(A, 0)/capacity[N];
+        Pminus[N] -= max(-A, 0)/capacity[N];
+    }
+    forAll(mesh.boundary(), patchi)
+    {
+        const labelUList& faceCells = mesh.boundary()[patchi].faceCells();
+        const scalarField& phiLP = phiLow.boundaryField()[patchi];
+        const scalarField& phiHP = phiHigh.boundaryField()[patchi];
+        forAll(phiLP, i)
+        {
+            const label P = faceCells[i];
+            lowOut[P] += phiLP[i];
+            const scalar A = phiHP[i] - phiLP[i];
+            Pminus[P] -= max(A, 0)/capacity[P];
+            Pplus[P] += max(-A, 0)/capacity[P];
+        }
+    }
+
+    // R+ and R- as fields, so that coupled patches see the neighbour's.
+    volScalarField Rplus
+    (
+        IOobject("Rplus", mesh.time().timeName(), mesh, IOobject::NO_READ,
+                 IOobject::NO_WRITE, false),
+        mesh,
+        dimensionedScalar("one", dimless, 1.0),
+        calculatedFvPatchScalarField::typeName
+    );
+    volScalarField Rminus("Rminus", Rplus);
+
+    const scalarField& C0 = C.primitiveField();
+    scalarField& Rp = Rplus.primitiveFieldRef();
+    scalarField& Rm = Rminus.primitiveFieldRef();
+    forAll(Rp, celli)
+    {
+        const scalar CL = C0[celli] - dt*lowOut[celli]/capacity[celli];
+        const scalar Qplus = max(upper - CL, 0);
+        const scalar Qminus = min(lower - CL, 0);
+        const scalar Pp = dt*Pplus[celli];
+        const scalar Pm = dt*Pminus[celli];
+        Rp[celli] = Pp > VSMALL ? min(1, Qplus/Pp) : 1;
+        Rm[celli] = Pm < -VSMALL ? min(1, Qminus/Pm) : 1;
+    }
+    Rplus.correctBoundaryConditions();
+    Rminus.correctBoundaryConditions();
+
+    // Count only faces whose cut changes C by more than 1e-12 (round-off
+    // anti-diffusion in clear fluid is cut too, harmlessly).
+    label nLimited = 0;
+    auto significant = [&](const scalar theta, const scalar A, const label P)
+    {
+        return (1 - theta)*mag(A)*dt > 1e-12*capacity[P];
+    };
+    forAll(phiHI, facei)
+    {
+        const scalar A = phiHI[facei] - phiLI[facei];
+        const scalar theta = A > 0
+            ? min(Rm[own[facei]], Rp[nei[facei]])
+            : min(Rp[own[facei]], Rm[nei[facei]]);
+        if (significant(theta, A, own[facei])) { ++nLimited; }
+        phiHI[facei] = phiLI[facei] + theta*A;
+    }
+
+    surfaceScalarField::Boundary& phiHB = phiHigh.boundaryFieldRef();
+    forAll(phiHB, patchi)
+    {
+        const fvPatch& patch = mesh.boundary()[patchi];
+        const labelUList& faceCells = patch.faceCells();
+        const scalarField& phiLP = phiLow.boundaryField()[patchi];
+        scalarField& phiHP = phiHB[patchi];
+        if (phiHP.empty())
+        {
+            continue;
+        }
+        scalarField RpN(phiHP.size(), 1);
+        scalarField RmN(phiHP.size(), 1);
+        if (patch.coupled())
+        {
+            RpN = Rplus.boundaryField()[patchi].patchNeighbourField();
+            RmN = Rminus.boundaryField()[patchi].patchNeighbourField();
+        }
+        forAll(phiHP, i)
+        {
+            const scalar A = phiHP[i] - phiLP[i];
+            const label P = faceCells[i];
+            const scalar theta = A > 0
+                ? min(Rm[P], RpN[i])
+                : min(Rp[P], RmN[i]);
+            if (significant(theta, A, P)) { ++nLimited; }
+            phiHP[i] = phiLP[i] + theta*A;
+        }
+    }
+
+    return nLimited;
+}
