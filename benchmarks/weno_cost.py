@@ -6,10 +6,9 @@ results at 4 s, measured in one run (not a timed test).
     .venv/bin/python benchmarks/weno_cost.py [--re 1000] [--cells 100 25] [--end-time 4]
         [--repeat 3] [--json]
 
-Per-step cost = (wall time of N steps - wall time of 1 step) / (N - 1) for each variant, so
-start-up and mesh reading are left out; the variants run alternately --repeat times and each
-variant's fastest run counts (a shared 2-core machine jitters single runs by tens of per
-cent). The full runs (written every end-time/4) are measured with harness.metrics.measure
+Per-step cost = the time loop's own profiler over its N steps (as in concentration_cost.py),
+so start-up and mesh reading are left out; the variants run alternately --repeat times and
+each variant's fastest run counts. The full runs (written every end-time/4) are measured with harness.metrics.measure
 (bottom/top front at the slurry threshold, bank height), and the end fields compared (L1).
 """
 
@@ -17,11 +16,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import shutil
 import tempfile
-import time
 from pathlib import Path
 
+import concentration_cost  # noqa: E402  (this folder is on sys.path when run as a script)
 from harness import metrics
 from harness.config import paper_case
 from harness.fields import read_field, read_grid, time_names
@@ -42,28 +40,9 @@ def set_entry(case_dir: Path, entry: str, value: str, toolchain: Toolchain) -> N
                    "constant/caseParameters"], cwd=case_dir, check=True)
 
 
-def timed_run(case_dir: Path, steps: int, dt: float, toolchain: Toolchain) -> float:
-    """Wall time of `steps` steps from the initial fields (written at the end only)."""
-    for d in case_dir.iterdir():
-        if d.is_dir() and d.name not in ("0", "0.orig", "constant", "system"):
-            shutil.rmtree(d)
-    shutil.rmtree(case_dir / "postProcessing", ignore_errors=True)
-    set_entry(case_dir, "endTime", repr(steps * dt), toolchain)
-    set_entry(case_dir, "writeInterval", repr(steps * dt), toolchain)
-    start = time.perf_counter()
-    out = toolchain.run([APP], cwd=case_dir)
-    elapsed = time.perf_counter() - start
-    if out.returncode != 0:
-        raise SystemExit(f"{APP} failed in {case_dir}:\n{out.stdout[-2000:]}{out.stderr[-2000:]}")
-    return elapsed
-
-
 def per_step_cost(case_dir: Path, steps: int, dt: float, toolchain: Toolchain) -> float:
-    one = timed_run(case_dir, 1, dt, toolchain)
-    full = timed_run(case_dir, steps, dt, toolchain)
-    if full <= one:
-        raise SystemExit(f"{case_dir.name}: {steps} steps took no longer than 1 step")
-    return (full - one) / (steps - 1)
+    """Seconds per step from the time loop's own profiler (concentration_cost.py)."""
+    return concentration_cost.per_step_cost(APP, case_dir, steps, dt, toolchain)
 
 
 KEYS = ("bottom_front", "top_front", "bank_height_max", "bank_height_mean", "bank_area",

@@ -126,20 +126,12 @@ def build_parser() -> argparse.ArgumentParser:
         "(Zeng & Li 2020), on OpenFOAM. SI units everywhere.",
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    arguments = {"run": _add_run, "verify": _add_verify, "report": _add_report,
+                 "compare": _add_compare, "validate": _add_validate, "sweep": _add_sweep}
     for name, help_text in SUBCOMMANDS.items():
         p = sub.add_parser(name, help=help_text, description=help_text)
-        if name == "run":
-            _add_run(p)
-        elif name == "verify":
-            _add_verify(p)
-        elif name == "report":
-            _add_report(p)
-        elif name == "compare":
-            _add_compare(p)
-        elif name == "validate":
-            _add_validate(p)
-        elif name == "sweep":
-            _add_sweep(p)
+        if name in arguments:
+            arguments[name](p)
     return parser
 
 
@@ -311,17 +303,9 @@ def main(argv: list[str] | None = None) -> int:
             from . import doctor
 
             return doctor.main()
-        if args.command == "run":
-            return _cmd_run(args)
-        if args.command == "report":
-            return _cmd_report(args)
-        if args.command == "compare":
-            return _cmd_compare(args)
-        if args.command == "validate":
-            return _cmd_validate(args)
-        if args.command == "sweep":
-            return _cmd_sweep(args)
-        return _cmd_verify(args)
+        commands = {"run": _cmd_run, "verify": _cmd_verify, "report": _cmd_report,
+                    "compare": _cmd_compare, "validate": _cmd_validate, "sweep": _cmd_sweep}
+        return commands[args.command](args)
     except HarnessError as exc:
         print(f"harness: error: {exc}", file=sys.stderr)
         return exc.exit_code

@@ -69,3 +69,19 @@ def test_validate_quick_passes_and_writes_its_report(tmp_path):
         assert g["gci_fine"] >= 0 and not math.isnan(g["gci_fine"])
     html = (tmp_path / "val" / "index.html").read_text()
     assert "Grid convergence" in html and "PASSED" in html
+
+
+def test_validate_exits_non_zero_when_a_check_misses(tmp_path, monkeypatch, capsys):
+    from harness import validate
+    from harness.cli import main
+
+    missed = validate.Row("verification", "settling (mppic)", 0.05, 0.054, 0.074, 0.03, False,
+                          "m/s")
+    monkeypatch.setattr(validate, "run_checks", lambda mode, workdir: [missed])
+    monkeypatch.setattr(validate, "grid_study", lambda *a, **k: [])
+    monkeypatch.setattr(validate, "paper_rows", lambda *a, **k: [])
+    assert main(["validate", "--quick", "--quiet", "--out", str(tmp_path / "v")]) == 1
+    out = capsys.readouterr().out
+    assert "FAIL settling (mppic)" in out and "FAILED" in out
+    assert not json.loads((tmp_path / "v" / "validation.json").read_text())["passed"]
+    assert "FAIL" in (tmp_path / "v" / "report.md").read_text()
