@@ -309,6 +309,10 @@ def main(argv: list[str] | None = None) -> int:
     except HarnessError as exc:
         print(f"harness: error: {exc}", file=sys.stderr)
         return exc.exit_code
+    except KeyboardInterrupt:
+        print("\nharness: interrupted; the solvers were stopped, and what they wrote is kept "
+              "(rerun a case with `harness run --case-dir`)", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

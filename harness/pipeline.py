@@ -133,10 +133,22 @@ def run_all(case_dirs: dict[str, Path], toolchain: Toolchain, watchdog: float,
             progress: ProgressPrinter | None) -> dict[str, RunResult]:
     """Run each case's Allrun, as many at once as there are cores; never raises for a
     solver fault (each result says ok, failed or hung)."""
-    with ThreadPoolExecutor(max_workers=parallel_jobs(len(case_dirs))) as pool:
-        futures = {m: pool.submit(run_case, d, watchdog=watchdog, on_progress=progress,
-                                  toolchain=toolchain) for m, d in case_dirs.items()}
+    cancel = threading.Event()
+    pool = ThreadPoolExecutor(max_workers=parallel_jobs(len(case_dirs)))
+    futures = {m: pool.submit(run_case, d, watchdog=watchdog, on_progress=progress,
+                              toolchain=toolchain, cancel=cancel)
+               for m, d in case_dirs.items()}
+    try:
         return {m: f.result() for m, f in futures.items()}
+    except KeyboardInterrupt:
+        # Ctrl-C: stop every solver of the batch (each runs in its own session) and
+        # those not started yet; what is already written stays on disk.
+        cancel.set()
+        for f in futures.values():
+            f.cancel()
+        raise
+    finally:
+        pool.shutdown(wait=True)
 
 
 @dataclass

@@ -10,6 +10,7 @@ import os
 import re
 import signal
 import subprocess
+import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -42,7 +43,7 @@ class Progress:
 class RunResult:
     case_dir: Path
     solver: str
-    status: str  # "ok", "failed", "hung"
+    status: str  # "ok", "failed", "hung", "cancelled"
     elapsed: float
     returncode: int | None = None
     message: str = ""
@@ -79,8 +80,12 @@ def run_case(
     on_progress: Callable[[Progress], None] | None = None,
     toolchain: Toolchain | None = None,
     poll: float = 0.25,
+    cancel: threading.Event | None = None,
 ) -> RunResult:
-    """Run case_dir/Allrun to the end; never raises for a solver fault, reports it."""
+    """Run case_dir/Allrun to the end; never raises for a solver fault, reports it.
+    Setting `cancel` (e.g. on Ctrl-C while several cases run) kills the case's process
+    group: the solvers run in their own sessions, so a terminal's interrupt never reaches
+    them by itself."""
     case_dir = Path(case_dir)
     toolchain = toolchain or Toolchain.locate()
     if not (case_dir / "Allrun").is_file():
@@ -121,8 +126,17 @@ def run_case(
             proc.wait()
             status = "hung"
             break
+        if cancel is not None and cancel.is_set():
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+            status = "cancelled"
+            break
     elapsed = time.monotonic() - start
 
+    if status == "cancelled":
+        return RunResult(case_dir, solver, "cancelled", elapsed, None,
+                         f"{solver} stopped on request (last simulated time {sim_time:g} s)",
+                         tail(log))
     if status == "hung":
         return RunResult(case_dir, solver, "hung", elapsed, None,
                          f"{solver} hung: its log did not advance for {watchdog:g} s "

@@ -1,6 +1,7 @@
 """The runner reports failing and hung solvers instead of hanging or hiding them."""
 
 import textwrap
+from pathlib import Path
 
 from harness.runner import run_case
 
@@ -51,3 +52,62 @@ def test_progress_follows_the_log(tmp_path):
     times = [p.sim_time for p in seen]
     assert 0.25 in times and times[-1] == 1.0
     assert all(0 <= p.fraction <= 1 for p in seen)
+
+
+def test_a_cancelled_run_kills_its_solver_promptly(tmp_path):
+    import threading
+    import time
+
+    case = fake_case(tmp_path, """
+        echo "Time = 0.1" > log.fakeSolver
+        sleep 60 &
+        echo $! > sleeper.pid
+        wait
+    """)
+    cancel = threading.Event()
+    threading.Timer(1.0, cancel.set).start()
+    start = time.monotonic()
+    r = run_case(case, watchdog=300, cancel=cancel, poll=0.05)
+    assert r.status == "cancelled" and time.monotonic() - start < 10
+    assert "stopped on request" in r.message
+    pid = int((case / "sleeper.pid").read_text())
+    time.sleep(0.2)
+    stat = Path(f"/proc/{pid}/stat")
+    # gone, or a zombie waiting for init to reap it: either way no longer running
+    state = stat.read_text().rsplit(")", 1)[1].split()[0] if stat.exists() else "gone"
+    assert state in ("gone", "Z", "X"), f"the solver's process group survived ({state})"
+
+
+def test_ctrl_c_stops_every_solver_of_a_parallel_batch(tmp_path):
+    import subprocess
+    import sys
+
+    cases = []
+    for name in ("a", "b"):
+        (tmp_path / name).mkdir()
+        cases.append(fake_case(tmp_path / name, """
+            echo "Time = 0.1" > log.fakeSolver
+            sleep 60 &
+            echo $! > sleeper.pid
+            wait
+        """))
+    script = f"""
+import os, signal, threading
+from pathlib import Path
+from harness import pipeline
+from harness.openfoam import Toolchain
+threading.Timer(1.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+try:
+    pipeline.run_all({{"a": Path({str(cases[0])!r}), "b": Path({str(cases[1])!r})}},
+                     Toolchain.locate(), 300.0, None)
+except KeyboardInterrupt:
+    print("interrupted")
+"""
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                         timeout=30)
+    assert "interrupted" in out.stdout, out.stderr
+    for case in cases:
+        pid = int((case / "sleeper.pid").read_text())
+        stat = Path(f"/proc/{pid}/stat")
+        state = stat.read_text().rsplit(")", 1)[1].split()[0] if stat.exists() else "gone"
+        assert state in ("gone", "Z", "X"), f"{case.name}: solver survived Ctrl-C ({state})"
