@@ -135,13 +135,15 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _case_from_args(args):
+def _case_from_args(args, reynolds: float | None = None):
+    """The case of --case or the paper case at `reynolds` (default 1000), with --set,
+    --end-time and --cells applied."""
     from .config import load_case, paper_case, parse_assignment
 
     if args.case:
         case = load_case(args.case)
     else:
-        case = paper_case(args.re if args.re is not None else 1000.0)
+        case = paper_case(reynolds if reynolds is not None else 1000.0)
     for text in args.set:
         name, value = parse_assignment(text)
         case.set(name, value)
@@ -166,7 +168,7 @@ def _cmd_run(args) -> int:
                                f"dictionaries instead of {', '.join(ignored) or '--method'}")
         outcome = pipeline.rerun(args.case_dir, args.quiet, args.watchdog)
     else:
-        case = _case_from_args(args)
+        case = _case_from_args(args, args.re)
         outcome = pipeline.run(case, args.method, args.out, args.force, args.quiet,
                                args.watchdog)
     print("\n".join(outcome.lines()))
@@ -227,8 +229,7 @@ def _cmd_sweep(args) -> int:
     from .config import REPO_ROOT
     from .pipeline import prepare_run_dir
 
-    case = _case_from_args(argparse.Namespace(case=args.case, re=None, set=args.set,
-                                              end_time=args.end_time, cells=args.cells))
+    case = _case_from_args(args)
     out = args.out or REPO_ROOT / "reports" / f"sweep-{time.strftime('%Y%m%d-%H%M%S')}"
     out = prepare_run_dir(out, args.force)
     result, index = sweep.sweep(case, args.re, out, args.quiet, args.watchdog,
@@ -256,7 +257,7 @@ def _distinct_names(a: Path, b: Path) -> tuple[str, str]:
 
 
 def _cmd_verify(args) -> int:
-    from .verify import advection, core, gravity_current, hele_shaw, mass, rest, settling
+    from .verify import check_module, core
 
     workdir = args.out or core.default_workdir(args.check, args.method)
     kwargs = {}
@@ -271,8 +272,6 @@ def _cmd_verify(args) -> int:
         if args.check != "advection":
             raise HarnessError(f"--scheme applies to the advection check, not {args.check}")
         kwargs["scheme"] = args.scheme
-    modules = {"hele-shaw": hele_shaw, "settling": settling, "gravity-current": gravity_current,
-               "mass": mass, "rest": rest, "advection": advection}
     if args.check == "advection":
         if args.method != "concentration":
             raise NotYetAvailable("`verify advection` is for the concentration method")
@@ -283,7 +282,7 @@ def _cmd_verify(args) -> int:
                               "MP-PIC checks are hele-shaw, settling and mass")
     if args.check in ("mass", "gravity-current") and "viscosity" in kwargs:
         raise HarnessError(f"--viscosity does not apply to the {args.check} check")
-    result = modules[args.check].run(args.method, Path(workdir), **kwargs)
+    result = check_module(args.check).run(args.method, Path(workdir), **kwargs)
     print(json.dumps(result.to_json(), indent=2) if args.json else result.summary())
     return 0 if result.passed else 1
 

@@ -53,7 +53,7 @@ class CaseData:
     grid: Grid | None = None
     params: dict = field(default_factory=dict)
     fractions: dict[str, np.ndarray] = field(default_factory=dict)  # time name -> (ny, nx)
-    apertures: dict[str, np.ndarray] = field(default_factory=dict)
+    aperture: np.ndarray | float = 0.0  # w per cell [m]; constant in time
     balance: np.ndarray | None = None
     parcels: int | None = None
 
@@ -100,11 +100,13 @@ def load(case_dir: Path, label: str | None = None, status: str = "ok", message: 
         if float(t) <= 0 or not (case_dir / t / name).is_file():
             continue
         data.fractions[t] = read_field(case_dir, t, name, data.grid)
-        if method == "concentration" and (case_dir / t / "aperture").is_file():
-            data.apertures[t] = read_field(case_dir, t, "aperture", data.grid)
     if not data.fractions:
         data.status, data.message = "failed", f"no {name} field written in {case_dir}"
         return data
+    # The concentration solver writes its aperture field (it may vary along the slot).
+    last = data.times[-1]
+    data.aperture = (read_field(case_dir, last, "aperture", data.grid)
+                     if (case_dir / last / "aperture").is_file() else data.grid.aperture)
     try:
         data.balance = read_balance(case_dir)
     except HarnessError:
@@ -146,9 +148,8 @@ def measure_case(data: CaseData) -> pd.DataFrame:
     rows = []
     ccp = float(data.params["closePacking"])
     for t, c in data.fractions.items():
-        w = data.apertures.get(t, data.grid.aperture)
         row = {"label": data.label, "time": float(t)}
-        row.update(metrics.measure(c, data.grid, ccp, data.threshold, w))
+        row.update(metrics.measure(c, data.grid, ccp, data.threshold, data.aperture))
         row["injected"], row["balance_error"] = _balance_at(data, float(t))
         rows.append(row)
     return pd.DataFrame(rows)

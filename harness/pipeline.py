@@ -14,7 +14,6 @@ from pathlib import Path
 from . import metrics
 from .config import REPO_ROOT, Case
 from .errors import HarnessError
-from .fields import PARTICLE_FRACTION, parameters, read_balance, read_field, read_grid, time_names
 from .openfoam import Toolchain
 from .render import SOLVERS, render_case
 from .runner import Progress, RunResult, run_case
@@ -95,33 +94,21 @@ class MethodSummary:
         return out
 
 
-def summarise(method: str, result: RunResult) -> MethodSummary:
-    s = MethodSummary(method, result)
-    if not result.ok:
+def summarise(result: RunResult, data) -> MethodSummary:
+    """The final state of a finished case, from its loaded fields (compare.CaseData)."""
+    s = MethodSummary(data.method, result)
+    if not (result.ok and data.ok):
         return s
-    case_dir = result.case_dir
-    grid = read_grid(case_dir)
-    last = time_names(case_dir)[-1]
-    c = read_field(case_dir, last, PARTICLE_FRACTION[method], grid)
-    ccp = float(parameters(case_dir)["closePacking"])
-    bank = metrics.bank_height_profile(c, grid, ccp)
+    last = data.times[-1]
+    c = data.fractions[last]
+    bank = metrics.bank_height_profile(c, data.grid, float(data.params["closePacking"]))
     s.final_time = last
-    aperture = (read_field(case_dir, last, "aperture", grid) if method == "concentration"
-                else grid.aperture)
-    s.inventory = metrics.inventory(c, grid, aperture)
-    if method == "mppic":
-        s.parcels = int(read_balance(case_dir)[-1][3])
+    s.inventory = metrics.inventory(c, data.grid, data.aperture)
+    s.parcels = data.parcels
     s.c_max = float(c.max())
     s.bank_height_max = float(bank.max())
     s.bank_height_mean = float(bank.mean())
     return s
-
-
-def methods_to_run(requested: str, toolchain: Toolchain) -> list[str]:
-    methods = ["concentration", "mppic"] if requested == "both" else [requested]
-    for m in methods:
-        toolchain.solver(SOLVERS[m])  # a clear error naming `make setup` if not built
-    return methods
 
 
 def parallel_jobs(n: int) -> int:
@@ -173,34 +160,63 @@ class RunOutcome:
 
 
 def analyse(case_dirs: dict[str, Path], results: dict[str, RunResult], out_dir: Path,
-            title: str) -> tuple[Path | None, str]:
-    """Measure, compare and report; a failure here keeps every computed result on disk."""
+            title: str) -> RunOutcome:
+    """Read, measure, compare and report finished cases into out_dir; a failure here keeps
+    every computed result on disk and is reported in the outcome."""
     from . import compare, report
 
+    summaries = {m: MethodSummary(m, results[m]) for m in case_dirs}
     try:
         cases = []
         for method, case_dir in case_dirs.items():
             r = results[method]
-            cases.append(compare.load(case_dir, status=r.status, message=r.message,
-                                      log_tail=r.log_tail, runtime_s=r.elapsed))
+            data = compare.load(case_dir, status=r.status, message=r.message,
+                                log_tail=r.log_tail, runtime_s=r.elapsed)
+            summaries[method] = summarise(r, data)
+            cases.append(data)
         compare.write_results(cases, out_dir, title)
-        return report.build_report(out_dir), ""
+        return RunOutcome(Path(out_dir), list(summaries.values()), report.build_report(out_dir))
     except (HarnessError, OSError, ValueError, KeyError) as exc:
-        return None, f"{type(exc).__name__}: {exc}"
+        return RunOutcome(Path(out_dir), list(summaries.values()), None,
+                          f"{type(exc).__name__}: {exc}")
+
+
+def _solvers_ready(methods, toolchain: Toolchain) -> None:
+    toolchain.require_openfoam()
+    for m in methods:
+        toolchain.solver(SOLVERS[m])  # a clear error naming `make setup` if not built
 
 
 def run(case: Case, method: str = "both", out: Path | None = None, force: bool = False,
         quiet: bool = False, watchdog: float = 300.0) -> RunOutcome:
     toolchain = Toolchain.locate()
-    toolchain.require_openfoam()
+    methods = ["concentration", "mppic"] if method == "both" else [method]
+    _solvers_ready(methods, toolchain)
     case.validate()
-    methods = methods_to_run(method, toolchain)
     run_dir = prepare_run_dir(out or default_run_dir(case), force)
     case_dirs = {m: render_case(case, m, run_dir / m, toolchain) for m in methods}
     results = run_all(case_dirs, toolchain, watchdog, None if quiet else ProgressPrinter())
-    summaries = [summarise(m, results[m]) for m in methods]
-    report_path, error = analyse(case_dirs, results, run_dir, _title(case))
-    return RunOutcome(run_dir, summaries, report_path, error)
+    return analyse(case_dirs, results, run_dir, _title(case))
+
+
+def run_batch(cases: dict[str, Case], out_dir: Path, quiet: bool = True,
+              watchdog: float = 300.0, methods: tuple[str, ...] = ("concentration", "mppic"),
+              ) -> dict[str, RunOutcome]:
+    """Several cases (sweeps, grid studies): each into out_dir/<key>/ (replaced), every
+    solver of the batch in one queue with one per core, then each folder analysed."""
+    toolchain = Toolchain.locate()
+    _solvers_ready(methods, toolchain)
+    jobs: dict[tuple[str, str], Path] = {}
+    for key, case in cases.items():
+        case.validate()
+        folder = prepare_run_dir(Path(out_dir) / key, force=True)
+        for m in methods:
+            jobs[(key, m)] = render_case(case, m, folder / m, toolchain)
+    results = run_all(jobs, toolchain, watchdog, None if quiet else ProgressPrinter())
+    return {key: analyse({m: jobs[(key, m)] for m in methods},
+                         {m: results[(key, m)] for m in methods}, Path(out_dir) / key,
+                         _title(case))
+            for key, case in cases.items()}
 
 
 def _title(case: Case) -> str:
@@ -239,6 +255,4 @@ def rerun(path: Path, quiet: bool = False, watchdog: float = 300.0) -> RunOutcom
             if done.returncode != 0:
                 raise HarnessError(f"{case_dir}/Allclean failed: {done.stderr.strip()}")
     results = run_all(case_dirs, toolchain, watchdog, None if quiet else ProgressPrinter())
-    summaries = [summarise(m, results[m]) for m in case_dirs]
-    report_path, error = analyse(case_dirs, results, Path(path), f"{Path(path).name} (rerun)")
-    return RunOutcome(Path(path), summaries, report_path, error)
+    return analyse(case_dirs, results, Path(path), f"{Path(path).name} (rerun)")

@@ -499,22 +499,6 @@ def html_block(block: tuple, figures: dict[str, Path]) -> str:
     raise ValueError(kind)
 
 
-def render_html(res: Results, secs: list[Section], figures: dict[str, Path]) -> str:
-    e = html.escape
-    title = str(res.summary.get("title", "proppant transport report"))
-    parts = [f"<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\">"
-             f"<title>{e(title)}</title><style>{CSS}</style></head><body>",
-             f"<h1>{e(title)}</h1>",
-             f"<p>Created {e(str(res.summary.get('created', '')))}; methods: "
-             f"{e(', '.join(res.labels))}.</p>"]
-    for s in secs:
-        parts.append(f"<section><h2>{e(s.title)}</h2>")
-        parts += [html_block(b, figures) for b in s.blocks]
-        parts.append("</section>")
-    parts.append("</body></html>\n")
-    return "\n".join(parts)
-
-
 # ---------------------------------------------------------------- Markdown
 
 
@@ -562,16 +546,6 @@ def md_block(block: tuple) -> str:
     raise ValueError(kind)
 
 
-def render_markdown(res: Results, secs: list[Section]) -> str:
-    title = str(res.summary.get("title", "proppant transport report"))
-    parts = [f"# {title}",
-             f"Created {res.summary.get('created', '')}; methods: {', '.join(res.labels)}."]
-    for s in secs:
-        parts.append(f"## {s.title}")
-        parts += [md_block(b) for b in s.blocks]
-    return "\n\n".join(parts) + "\n"
-
-
 # ---------------------------------------------------------------- entry point
 
 
@@ -581,16 +555,16 @@ def build_report(out_dir: Path) -> Path:
     out_dir = Path(out_dir)
     res = load_results(out_dir / "results")
     figures = draw_figures(res, out_dir / "figures")
-    secs = sections(res, figures)
-    (out_dir / "report.md").write_text(render_markdown(res, secs), encoding="utf-8")
-    index = out_dir / "index.html"
-    index.write_text(render_html(res, secs, figures), encoding="utf-8")
-    return index
+    title = str(res.summary.get("title", "proppant transport report"))
+    subtitle = (f"Created {res.summary.get('created', '')}; methods: "
+                f"{', '.join(res.labels)}.")
+    return write_page(out_dir, title, sections(res, figures), subtitle, figures)
 
 
-def write_page(out_dir: Path, title: str, secs: list[Section], subtitle: str = "") -> Path:
-    """A standalone index.html + report.md from sections (for sweeps and validation);
-    ("image", path, caption, relative_path) blocks are embedded in the HTML."""
+def write_page(out_dir: Path, title: str, secs: list[Section], subtitle: str = "",
+               figures: dict[str, Path] | None = None) -> Path:
+    """A standalone index.html (images embedded) + report.md from sections: the run report,
+    sweeps and validation. ("figure", name) blocks take their PNG from `figures`."""
     out_dir = Path(out_dir)
     e = html.escape
     parts = [f"<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\">"
@@ -599,7 +573,7 @@ def write_page(out_dir: Path, title: str, secs: list[Section], subtitle: str = "
     md = [f"# {title}"] + ([subtitle] if subtitle else [])
     for sec in secs:
         parts.append(f"<section><h2>{e(sec.title)}</h2>")
-        parts += [html_block(b, {}) for b in sec.blocks]
+        parts += [html_block(b, figures or {}) for b in sec.blocks]
         parts.append("</section>")
         md.append(f"## {sec.title}")
         md += [md_block(b) for b in sec.blocks]

@@ -21,8 +21,6 @@ import pandas as pd
 from . import metrics, pipeline
 from .config import Case
 from .errors import HarnessError
-from .openfoam import Toolchain
-from .render import render_case
 
 #: The method difference used against Re: mean |C - alpha_p| of the 3 x 3-averaged fields
 #: over the slot at the end time (metrics.DEFINITIONS; the raw mean is reported beside it).
@@ -36,37 +34,19 @@ def folder_name(re: float) -> str:
 
 
 def run_reynolds(base: Case, reynolds: list[float], out_dir: Path, quiet: bool = False,
-                 watchdog: float = 300.0, methods: tuple[str, ...] = ("concentration", "mppic"),
-                 ) -> dict[float, pipeline.RunOutcome]:
-    """Render every (Re, method) case under out_dir/re-N/, run them all with one solver per
-    core, then measure, compare and report each Re in its folder."""
+                 watchdog: float = 300.0) -> dict[float, pipeline.RunOutcome]:
+    """Both methods at every Re, each into out_dir/re-N/ with its own report; all solvers of
+    the sweep in one queue with one per core."""
     if not reynolds:
         raise HarnessError("no Reynolds numbers given")
-    toolchain = Toolchain.locate()
-    toolchain.require_openfoam()
-    for m in methods:
-        toolchain.solver(pipeline.SOLVERS[m])
-    jobs: dict[tuple[float, str], Path] = {}
+    cases = {}
     for re in reynolds:
         case = copy.deepcopy(base)
         case.set_reynolds(re)
         case.name = f"{base.name}-{folder_name(re)}"
-        case.validate()
-        folder = pipeline.prepare_run_dir(Path(out_dir) / folder_name(re), force=True)
-        for m in methods:
-            jobs[(re, m)] = render_case(case, m, folder / m, toolchain)
-    printer = None if quiet else pipeline.ProgressPrinter()
-    results = pipeline.run_all(jobs, toolchain, watchdog, printer)
-    outcomes = {}
-    for re in reynolds:
-        dirs = {m: jobs[(re, m)] for m in methods}
-        res = {m: results[(re, m)] for m in methods}
-        summaries = [pipeline.summarise(m, res[m]) for m in methods]
-        report, error = pipeline.analyse(dirs, res, Path(out_dir) / folder_name(re),
-                                         f"{base.name}: Re = {re:g}")
-        outcomes[re] = pipeline.RunOutcome(Path(out_dir) / folder_name(re), summaries, report,
-                                           error)
-    return outcomes
+        cases[folder_name(re)] = case
+    outcomes = pipeline.run_batch(cases, out_dir, quiet, watchdog)
+    return {re: outcomes[folder_name(re)] for re in reynolds}
 
 
 def final_difference(run_dir: Path) -> dict[str, float]:

@@ -23,8 +23,6 @@ from .closures import Closures
 from .compare import PAPER_CASE_II, PAPER_SETTLING
 from .config import Case, paper_case
 from .errors import HarnessError
-from .openfoam import Toolchain
-from .render import render_case
 
 #: Refinement ratio 1.5 on square cells (nx = 4 ny, as the paper's 100 x 25).
 GRIDS = {"full": [(180, 45), (120, 30), (80, 20)], "quick": [(72, 18), (48, 12), (32, 8)]}
@@ -77,8 +75,6 @@ class Validation:
 
 
 def check_list(mode: str) -> list[tuple[str, str, dict]]:
-    from .verify import CHECKS
-
     quick = mode == "quick"
     checks = [("hele-shaw", "concentration", {"viscosity": 1e-3}),
               ("hele-shaw", "mppic", {"viscosity": 1e-3}),
@@ -90,27 +86,19 @@ def check_list(mode: str) -> list[tuple[str, str, dict]]:
                ("mass", "mppic", {"end_time": 1.0, "cells": (50, 13)} if quick else {})]
     if not quick:
         checks.append(("gravity-current", "concentration", {}))
-    if "advection" in CHECKS:
-        checks.append(("advection", "concentration", {"scheme": "WENO5"}))
+    checks.append(("advection", "concentration", {"scheme": "WENO5"}))
     return checks
 
 
 def run_checks(mode: str, workdir: Path) -> list[Row]:
-    from .verify import gravity_current, hele_shaw, mass, rest, settling
+    from .verify import check_module
 
-    modules = {"hele-shaw": hele_shaw, "settling": settling, "gravity-current": gravity_current,
-               "mass": mass, "rest": rest}
-    try:
-        from .verify import advection  # the WENO5 check, when built
-        modules["advection"] = advection
-    except ImportError:
-        pass
     rows = []
     for name, method, kwargs in check_list(mode):
         label = f"{name} ({method}" + "".join(f", {k}={v}" for k, v in kwargs.items()) + ")"
         folder = workdir / f"{name}-{method}-{len(rows)}"
         try:
-            r = modules[name].run(method, folder, **kwargs)
+            r = check_module(name).run(method, folder, **kwargs)
             rows.append(Row("verification", label, r.measured, r.expected, r.rel_error,
                             r.tolerance, bool(r.passed), r.unit))
         except Exception as exc:  # a check that cannot run is a failed check, not a crash
@@ -132,27 +120,21 @@ def grid_study(base: Case, grids: list[tuple[int, int]], end_time: float, out_di
     if not np.isclose(ratios[0], ratios[1], rtol=1e-6) or ratios[0] < 1.3:
         raise HarnessError(f"grids must be refined by one constant ratio >= 1.3, got {ratios}")
     r = ratios[0]
-    toolchain = Toolchain.locate()
-    jobs = {}
+    cases = {}
     for nx, ny in grids:
         case = copy.deepcopy(base)
-        case.set("cellsX", nx)
-        case.set("cellsY", ny)
-        case.set("endTime", end_time)
-        case.set("writeInterval", end_time)
-        folder = pipeline.prepare_run_dir(Path(out_dir) / f"grid-{nx}x{ny}", force=True)
-        for m in ("concentration", "mppic"):
-            jobs[(nx, ny, m)] = render_case(case, m, folder / m, toolchain)
-    results = pipeline.run_all(jobs, toolchain, watchdog,
-                               None if quiet else pipeline.ProgressPrinter())
+        for name, value in (("cellsX", nx), ("cellsY", ny), ("endTime", end_time),
+                            ("writeInterval", end_time)):
+            case.set(name, value)
+        cases[f"grid-{nx}x{ny}"] = case
+    pipeline.run_batch(cases, out_dir, quiet, watchdog)
     finals = []
     for nx, ny in grids:
-        dirs = {m: jobs[(nx, ny, m)] for m in ("concentration", "mppic")}
-        res = {m: results[(nx, ny, m)] for m in dirs}
         folder = Path(out_dir) / f"grid-{nx}x{ny}"
-        pipeline.analyse(dirs, res, folder, f"grid {nx} x {ny}")
-        metrics = pd.read_csv(folder / "results" / "metrics.csv")
-        final = {f"{m}:{k}": float("nan") for m in dirs for k in GRID_METRICS}
+        final = {f"{m}:{k}": float("nan") for m in ("concentration", "mppic")
+                 for k in GRID_METRICS}
+        table = folder / "results" / "metrics.csv"
+        metrics = pd.read_csv(table) if table.is_file() else pd.DataFrame(columns=["label"])
         for label, g in metrics.groupby("label"):
             method = "concentration" if label == "concentration" else "mppic"
             last = g[g.time == g.time.max()].iloc[0]

@@ -5,6 +5,17 @@ Allrun -> fields) and returns a CheckResult whose JSON has measured, expected, r
 tolerance and passed.
 """
 
+from importlib import import_module
+from types import ModuleType
+
 from .core import CheckResult  # noqa: F401
 
-CHECKS = ("hele-shaw", "settling", "gravity-current", "mass", "rest", "advection")
+#: check name -> its module; each module has run(method, workdir, **options) -> CheckResult.
+_MODULES = {"hele-shaw": "hele_shaw", "settling": "settling",
+            "gravity-current": "gravity_current", "mass": "mass", "rest": "rest",
+            "advection": "advection"}
+CHECKS = tuple(_MODULES)
+
+
+def check_module(name: str) -> ModuleType:
+    return import_module(f".{_MODULES[name]}", __name__)

@@ -17,14 +17,12 @@
         sumPhi += settlingWaveSum;
     }
     const scalar CoNum =
-        0.5*gMax(sumPhi/(mesh.V().field()*apertureRatio.primitiveField()))
+        0.5*gMax(sumPhi/capacity)
        *runTime.deltaTValue();
     const label nSub = max(1, label(std::ceil(CoNum/maxCourant)));
     const scalar dt = runTime.deltaTValue()/nSub;
 
-    // Cell capacity of the explicit update (V w/thickness) and the faces
-    // the bounded-flux limiter touched in this step.
-    const scalarField capacity(mesh.V().field()*apertureRatio.primitiveField());
+    // Faces the bounded-flux limiter touched in this step.
     label nLimitedFaces = 0;
 
     // Net proppant volume out through each patch in this step [m3].

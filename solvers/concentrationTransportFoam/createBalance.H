@@ -5,7 +5,7 @@ scalar proppantOut = 0;
 
 auto proppantInventory = [&]()
 {
-    return gSum(C.primitiveField()*mesh.V().field()*apertureRatio.primitiveField());
+    return gSum(C.primitiveField()*capacity);
 };
 const scalar inventory0 = proppantInventory();
 

@@ -161,6 +161,8 @@ volScalarField aperture
 // Aperture relative to the mesh thickness: turns mesh fluxes into w-weighted
 // depth-averaged fluxes.
 const volScalarField apertureRatio("apertureRatio", aperture/meshThickness);
+// Cell capacity [m3]: the particle volume per unit C, V w/thickness.
+const scalarField capacity(mesh.V().field()*apertureRatio.primitiveField());
 const surfaceScalarField apertureRatioF
 (
     "apertureRatioF", fvc::interpolate(aperture)/meshThickness
@@ -292,15 +294,12 @@ scalar p_rghLastInitialResidual = GREAT;
 // error is of that order in the per-step change and the solve is short.
 const label pressureExtrapolationOrder
 (
-    mesh.solutionDict().subDict("concentrationTransport")
-   .lookupOrDefault<label>("pressureExtrapolationOrder", 2)
+    pressureControls.lookupOrDefault<label>("pressureExtrapolationOrder", 2)
 );
 if (pressureExtrapolationOrder < 0 || pressureExtrapolationOrder > 2)
 {
-    FatalIOErrorInFunction
-    (
-        mesh.solutionDict().subDict("concentrationTransport")
-    )   << "pressureExtrapolationOrder " << pressureExtrapolationOrder
+    FatalIOErrorInFunction(pressureControls)
+        << "pressureExtrapolationOrder " << pressureExtrapolationOrder
         << " is not 0, 1 or 2" << exit(FatalIOError);
 }
 // The solved pressures of the last steps, newest first.
@@ -311,6 +310,6 @@ label pRefCell = 0;
 scalar pRefValue = 0;
 setRefCell
 (
-    p_rgh, mesh.solutionDict().subDict("concentrationTransport"),
+    p_rgh, pressureControls,
     pRefCell, pRefValue
 );

@@ -32,15 +32,23 @@ if (projection.active)
     const vector up(-g.value()/max(mag(g.value()), VSMALL));
     const scalar packed = projection.alphaPacked;
 
-    // Parcels and particle volume of each cell
-    List<DynamicList<parcelType*>> cellParcels(mesh.nCells());
+    // Particle volume of each cell; the parcels of each cell are listed only
+    // in the steps where some cell is past the limit (most steps have none).
     scalarField volP(mesh.nCells(), Zero);
-    for (parcelType& p : kinematicCloud)
+    for (const parcelType& p : kinematicCloud)
     {
-        cellParcels[p.cell()].append(&p);
         volP[p.cell()] += p.nParticle()*p.volume();
     }
     const scalar thetaBefore = gMax(volP/V);
+    List<DynamicList<parcelType*>> cellParcels;
+    if (thetaBefore > packed + projection.tolerance)
+    {
+        cellParcels.setSize(mesh.nCells());
+        for (parcelType& p : kinematicCloud)
+        {
+            cellParcels[p.cell()].append(&p);
+        }
+    }
 
     label nMoved = 0;
     label sweep = 0;
