@@ -10,6 +10,7 @@
 // combinations of such steps, so the step stays within them too. The
 // upwind step the limiter falls back to is bounded for Courant <= 1.
 {
+    addProfiling(CEqn, "concentrationTransport::CEqn");
     // Courant number of the slurry flux plus the fastest settling wave.
     scalarField sumPhi(fvc::surfaceSum(mag(phiS))().primitiveField());
     if (settlingOn)
@@ -28,7 +29,9 @@
     // Net proppant volume out through each patch in this step [m3].
     scalarField patchFlux(mesh.boundary().size(), 0);
 
-    // Explicit residual R(C) = div(particle flux)/w, and its boundary flux.
+    // Explicit residual R(C) = net particle outflow/capacity per cell (cell
+    // values only: the update is followed by correctBoundaryConditions), and
+    // its boundary flux.
     auto residual = [&](const volScalarField& Ck, const scalar weight)
     {
         surfaceScalarField phiC
@@ -58,34 +61,61 @@
             patchFlux[patchi] +=
                 weight*dt*gSum(phiC.boundaryField()[patchi]);
         }
-        return tmp<volScalarField>
-        (
-            new volScalarField
-            (
-                "R", fvc::surfaceIntegrate(phiC)/apertureRatio
-            )
-        );
+        scalarField R(mesh.nCells(), Zero);
+        const labelUList& own = mesh.owner();
+        const labelUList& nei = mesh.neighbour();
+        forAll(own, facei)
+        {
+            R[own[facei]] += phiC[facei];
+            R[nei[facei]] -= phiC[facei];
+        }
+        forAll(mesh.boundary(), patchi)
+        {
+            const labelUList& cells = mesh.boundary()[patchi].faceCells();
+            const fvsPatchScalarField& pphi = phiC.boundaryField()[patchi];
+            forAll(pphi, facei)
+            {
+                R[cells[facei]] += pphi[facei];
+            }
+        }
+        R /= capacity;
+        return R;
     };
 
-    const dimensionedScalar dtSub("dtSub", dimTime, dt);
+    // C = a C0 + b (C - dt R(C)): forward Euler (a = 0, b = 1) and the SSP
+    // Runge-Kutta stages, in place on the cell values.
+    auto stage = [&]
+    (
+        const scalarField* C0,
+        const scalar a,
+        const scalar b,
+        const scalar weight
+    )
+    {
+        const scalarField R(residual(C, weight));
+        scalarField& Ci = C.primitiveFieldRef();
+        if (C0)
+        {
+            forAll(Ci, i) { Ci[i] = a*(*C0)[i] + b*(Ci[i] - dt*R[i]); }
+        }
+        else
+        {
+            forAll(Ci, i) { Ci[i] -= dt*R[i]; }
+        }
+        C.correctBoundaryConditions();
+    };
+
     for (label sub = 0; sub < nSub; ++sub)
     {
         if (!rungeKutta3)
         {
-            C = C - dtSub*residual(C, 1.0);
-            C.correctBoundaryConditions();
+            stage(nullptr, 0, 1, 1.0);
             continue;
         }
-        const volScalarField C0("C0", C);
-
-        C = C0 - dtSub*residual(C0, 1.0/6.0);
-        C.correctBoundaryConditions();
-
-        C = 0.75*C0 + 0.25*(C - dtSub*residual(C, 1.0/6.0));
-        C.correctBoundaryConditions();
-
-        C = C0/3.0 + (2.0/3.0)*(C - dtSub*residual(C, 2.0/3.0));
-        C.correctBoundaryConditions();
+        const scalarField C0(C.primitiveField());
+        stage(&C0, 0, 1, 1.0/6.0);
+        stage(&C0, 0.75, 0.25, 1.0/6.0);
+        stage(&C0, 1.0/3.0, 2.0/3.0, 2.0/3.0);
     }
 
     forAll(patchFlux, patchi)

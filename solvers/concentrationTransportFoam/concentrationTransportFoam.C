@@ -67,8 +67,11 @@ int main(int argc, char *argv[])
             #include "pEqn.H"
         }
         #include "CEqn.H"
-        #include "updateProperties.H"
-        #include "writeBalance.H"
+        {
+            addProfiling(properties, "concentrationTransport::properties");
+            #include "updateProperties.H"
+            #include "writeBalance.H"
+        }
 
         runTime.write();
 

@@ -2,6 +2,7 @@
 //     div(phiS) = -w leakOffRate,
 //     phiS = -M |Sf| snGrad(p_rgh) + phig,  phig = -M |Sf| g.x_f snGrad(rho).
 {
+    addProfiling(pEqn, "concentrationTransport::pEqn");
     // Start from the solved pressures of the last steps, extrapolated.
     {
         const List<scalarField>& h = p_rghHistory;

@@ -56,7 +56,15 @@ Foam::proppantClosures::proppantClosures(const dictionary& dict)
 
 Foam::scalar Foam::proppantClosures::viscosity(const scalar C) const
 {
-    const scalar free = 1 - C/closePacking_;
+    const scalar x = C/closePacking_;
+    if (x < 1e-5)
+    {
+        // Nearly clear fluid (much of a slot): the series of (1 - x)^-n to
+        // second order is exact to 1e-14 here and saves a pow per cell.
+        const scalar n = viscosityExponent_;
+        return muFluid_*(1 + n*x*(1 + 0.5*(n + 1)*x));
+    }
+    const scalar free = 1 - x;
     if (free <= 0)
     {
         return muFluid_*maxViscosityRatio_;

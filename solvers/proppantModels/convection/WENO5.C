@@ -36,8 +36,11 @@ Foam::scalar Foam::WENO5::faceValue
         // WENO3: stencils {i-1, i} and {i, i+1}
         const scalar q0 = 1.5*v3 - 0.5*v2;
         const scalar q1 = 0.5*(v3 + v4);
-        const scalar a0 = (1.0/3.0)/sqr(eps + sqr(v3 - v2));
-        const scalar a1 = (2.0/3.0)/sqr(eps + sqr(v4 - v3));
+        // a_k = d_k/s_k, scaled by s0 s1 so that one division remains
+        const scalar s0 = sqr(eps + sqr(v3 - v2));
+        const scalar s1 = sqr(eps + sqr(v4 - v3));
+        const scalar a0 = (1.0/3.0)*s1;
+        const scalar a1 = (2.0/3.0)*s0;
         return (a0*q0 + a1*q1)/(a0 + a1);
     }
 
@@ -52,9 +55,14 @@ Foam::scalar Foam::WENO5::faceValue
     const scalar b2 =
         (13.0/12.0)*sqr(v3 - 2*v4 + v5) + 0.25*sqr(3*v3 - 4*v4 + v5);
 
-    const scalar a0 = 0.1/sqr(eps + b0);
-    const scalar a1 = 0.6/sqr(eps + b1);
-    const scalar a2 = 0.3/sqr(eps + b2);
+    // a_k = d_k/s_k, scaled by s0 s1 s2 so that one division remains (the
+    // products stay within 1e-36 and 1e12 for volume fractions)
+    const scalar s0 = sqr(eps + b0);
+    const scalar s1 = sqr(eps + b1);
+    const scalar s2 = sqr(eps + b2);
+    const scalar a0 = 0.1*s1*s2;
+    const scalar a1 = 0.6*s0*s2;
+    const scalar a2 = 0.3*s0*s1;
 
     return (a0*q0 + a1*q1 + a2*q2)/(a0 + a1 + a2);
 }

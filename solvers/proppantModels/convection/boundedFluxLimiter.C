@@ -21,7 +21,8 @@ Foam::label Foam::limitFluxToBounds
     const labelUList& nei = mesh.neighbour();
     const label nCells = mesh.nCells();
 
-    // Net low-order outflow, and the anti-diffusive increments of C, per cell.
+    // Net low-order outflow, and the anti-diffusive in- and outflows, per cell
+    // (divided by the capacity once per cell, below).
     scalarField lowOut(nCells, 0);
     scalarField Pplus(nCells, 0);
     scalarField Pminus(nCells, 0);
@@ -36,10 +37,16 @@ Foam::label Foam::limitFluxToBounds
         lowOut[N] -= phiLI[facei];
         const scalar A = phiHI[facei] - phiLI[facei];
         // A > 0 takes from P and gives to N
-        Pminus[P] -= max(A, 0)/capacity[P];
-        Pplus[P] += max(-A, 0)/capacity[P];
-        Pplus[N] += max(A, 0)/capacity[N];
-        Pminus[N] -= max(-A, 0)/capacity[N];
+        if (A > 0)
+        {
+            Pminus[P] -= A;
+            Pplus[N] += A;
+        }
+        else
+        {
+            Pplus[P] -= A;
+            Pminus[N] += A;
+        }
     }
     forAll(mesh.boundary(), patchi)
     {
@@ -51,8 +58,14 @@ Foam::label Foam::limitFluxToBounds
             const label P = faceCells[i];
             lowOut[P] += phiLP[i];
             const scalar A = phiHP[i] - phiLP[i];
-            Pminus[P] -= max(A, 0)/capacity[P];
-            Pplus[P] += max(-A, 0)/capacity[P];
+            if (A > 0)
+            {
+                Pminus[P] -= A;
+            }
+            else
+            {
+                Pplus[P] -= A;
+            }
         }
     }
 
@@ -72,11 +85,12 @@ Foam::label Foam::limitFluxToBounds
     scalarField& Rm = Rminus.primitiveFieldRef();
     forAll(Rp, celli)
     {
-        const scalar CL = C0[celli] - dt*lowOut[celli]/capacity[celli];
+        const scalar dtByCapacity = dt/capacity[celli];
+        const scalar CL = C0[celli] - dtByCapacity*lowOut[celli];
         const scalar Qplus = max(upper - CL, 0);
         const scalar Qminus = min(lower - CL, 0);
-        const scalar Pp = dt*Pplus[celli];
-        const scalar Pm = dt*Pminus[celli];
+        const scalar Pp = dtByCapacity*Pplus[celli];
+        const scalar Pm = dtByCapacity*Pminus[celli];
         Rp[celli] = Pp > VSMALL ? min(1, Qplus/Pp) : 1;
         Rm[celli] = Pm < -VSMALL ? min(1, Qminus/Pm) : 1;
     }
