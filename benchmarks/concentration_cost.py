@@ -100,16 +100,30 @@ def per_step_cost(app: str, case_dir: Path, steps: int, dt: float, toolchain: To
     out = toolchain.run([app], cwd=case_dir)
     if out.returncode != 0:
         raise SystemExit(f"{app} failed in {case_dir}:\n{out.stdout[-2000:]}{out.stderr[-2000:]}")
+    loop = [s for s in profiled_sections(app, case_dir) if s["description"].startswith("time.run()")]
+    if not loop or loop[0]["calls"] != steps:
+        raise SystemExit(f"{app}: profiling of the time loop missing or not {steps} steps")
+    return loop[0]["totalTime"] / steps
+
+
+def profiled_sections(app: str, case_dir: Path) -> list[dict]:
+    """The profiling triggers of the last run in case_dir: description, calls, totalTime [s]."""
     written = sorted((p for p in case_dir.glob("*/uniform/profiling")),
                      key=lambda p: float(p.parts[-3]))
     if not written:
         raise SystemExit(f"{app}: no profiling written in {case_dir}")
     triggers = FoamFile(written[-1])["profiling"]
-    loop = [triggers[k] for k in triggers
-            if str(triggers[k]["description"]).strip("\"").startswith("time.run()")]
-    if not loop or int(loop[0]["calls"]) != steps:
-        raise SystemExit(f"{app}: profiling of the time loop missing or not {steps} steps")
-    return float(loop[0]["totalTime"]) / steps
+    return [{"description": str(triggers[k]["description"]).strip("\""),
+             "calls": int(triggers[k]["calls"]), "totalTime": float(triggers[k]["totalTime"])}
+            for k in triggers]
+
+
+def stage_costs(case_dir: Path, steps: int) -> dict[str, float]:
+    """Seconds per step in each of our solver's stages (its addProfiling sections)."""
+    prefix = "concentrationTransport::"
+    return {s["description"][len(prefix):]: s["totalTime"] / steps
+            for s in profiled_sections("concentrationTransportFoam", case_dir)
+            if s["description"].startswith(prefix)}
 
 
 def stock_case(ours: Path, dest: Path, toolchain: Toolchain) -> Path:
@@ -154,8 +168,11 @@ def main() -> None:
         dt = case.parameters["deltaT"]
         steps = int(round(args.end_time / dt))
         ours_runs, stock_runs = [], []
+        stages = {}
         for _ in range(max(1, args.repeat)):
             ours_runs.append(per_step_cost("concentrationTransportFoam", ours, steps, dt, toolchain))
+            if ours_runs[-1] == min(ours_runs):
+                stages = stage_costs(ours, steps)
             stock_runs.append(per_step_cost("scalarTransportFoam", stock, steps, dt, toolchain))
         ours_cost, stock_cost = min(ours_runs), min(stock_runs)
     report = {
@@ -165,11 +182,16 @@ def main() -> None:
         "scalarTransportFoam_s_per_step": stock_cost,
         "ratio": ours_cost / stock_cost, "target_ratio": 3.0, "repeats": len(ours_runs),
         "ratio_per_run": [o / s for o, s in zip(ours_runs, stock_runs)],
+        # where our fastest run spent its time (pEqn: pressure, CEqn: concentration update,
+        # properties: viscosity, density and the balance)
+        "concentrationTransportFoam_stage_s_per_step": stages,
     }
     if args.json:
         print(json.dumps(report, indent=2))
     else:
         for k, v in report.items():
+            if isinstance(v, dict):
+                v = ", ".join(f"{name} {1e3 * s:.3f} ms" for name, s in v.items())
             print(f"{k:40s} {v:.4g}" if isinstance(v, float) else f"{k:40s} {v}")
 
 

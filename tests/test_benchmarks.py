@@ -23,6 +23,11 @@ def test_concentration_benchmark_reports_a_ratio():
     r = run_json("concentration_cost.py", "--end-time", "2", "--repeat", "1")
     assert r["steps"] == 400
     assert r["ratio"] > 0 and r["target_ratio"] == 3.0
+    # The stages of our solver's step account for its time loop (the rest is the write
+    # and the log).
+    stages = r["concentrationTransportFoam_stage_s_per_step"]
+    assert set(stages) == {"pEqn", "CEqn", "properties"}
+    assert 0.8 < sum(stages.values()) / r["concentrationTransportFoam_s_per_step"] <= 1.0
 
 
 def test_mppic_benchmark_reports_ratio_parcels_and_sensitivity():

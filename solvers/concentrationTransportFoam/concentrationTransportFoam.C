@@ -32,6 +32,9 @@ Description
     (inventory, cumulative in and out, particle volume in m3) is written to
     postProcessing/proppantBalance/0/proppantBalance.dat.
 
+    With `profiling { active true; }` in controlDict, <time>/uniform/profiling
+    gives the time of the stages pEqn, CEqn and properties.
+
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
