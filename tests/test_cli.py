@@ -53,3 +53,14 @@ def test_run_rejects_bad_parameters_clearly(tmp_path):
     out = run_cli("run", "--set", "bogus=1", "--out", str(tmp_path / "x"))
     assert out.returncode == 1 and "allowed names:" in out.stderr
     assert not (tmp_path / "x").exists()
+
+
+@pytest.mark.parametrize("value, message", [
+    ("abc", "argument --re: expected a number > 0, got 'abc'"),
+    ("-5", "argument --re: must be a finite number > 0, got -5"),
+    ("inf", "argument --re: must be a finite number > 0, got inf"),
+])
+def test_bad_flag_values_name_the_flag_and_the_range(tmp_path, value, message):
+    out = run_cli("run", "--re", value, "--out", str(tmp_path / "x"))
+    assert out.returncode == 2 and message in out.stderr
+    assert not (tmp_path / "x").exists()
