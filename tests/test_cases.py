@@ -92,3 +92,47 @@ def test_a_user_edit_of_the_dictionary_is_what_reruns(tmp_path):
     FoamFile(case_dir / "constant" / "caseParameters")["inletConcentration"] = 0.1
     assert run_case(case_dir).ok
     assert read_balance(case_dir)[-1][2] == pytest.approx(first_in / 2, rel=1e-9)
+
+
+@pytest.mark.parametrize("method", ["concentration", "mppic"])
+@pytest.mark.parametrize("entry, value, message", [
+    ("inletConcentration", 0.9,
+     "Parameter 'inletConcentration' = 0.9 is outside the allowed range [0, 0.6]"),
+    ("deltaT", 0, "Parameter 'deltaT' = 0 is outside the allowed range [1e-08, 10]"),
+    ("leakOffRate", -1, "Parameter 'leakOffRate' = -1 is outside the allowed range [0, 1000]"),
+])
+def test_a_hand_edited_value_out_of_range_stops_the_solver_clearly(
+        tmp_path, method, entry, value, message):
+    # The harness checks its own parameters; these checks are the solvers' own, for a user
+    # who edits caseParameters and reruns ./Allrun (deltaT 0 used to loop at t = 0 forever,
+    # a concentration above packing used to run).
+    case = paper_case(100)
+    case.set("endTime", 0.02)
+    case.set("cellsX", 20)
+    case.set("cellsY", 5)
+    case_dir = render_case(case, method, tmp_path / method)
+    FoamFile(case_dir / "constant" / "caseParameters")[entry] = value
+    result = run_case(case_dir, watchdog=60)
+    assert result.status == "failed", result
+    log = next(case_dir.glob("log.*Foam")).read_text()
+    assert message in log
+
+
+def test_a_volume_fraction_above_packing_in_0_stops_the_solver(tmp_path):
+    case = paper_case(100)
+    case.set("endTime", 0.02)
+    case.set("cellsX", 20)
+    case.set("cellsY", 5)
+    case_dir = render_case(case, "concentration", tmp_path / "c")
+    # A user adds a setFields box of C = 0.7, above close packing (0.6).
+    set_fields = case_dir / "system" / "setFieldsDict"
+    text = set_fields.read_text()
+    assert "regions\n(\n);" in text
+    set_fields.write_text(text.replace("regions\n(\n);", """regions
+(
+    boxToCell { box (0 0 -1) (0.2 0.1 1); fieldValues ( volScalarFieldValue C 0.7 ); }
+);"""))
+    result = run_case(case_dir, watchdog=60)
+    assert result.status == "failed", result
+    assert ("Field C at time 0, cells: values in [0, 0.7] are outside the allowed range "
+            "[0, 0.6] (closePacking)") in (case_dir / "log.concentrationTransportFoam").read_text()

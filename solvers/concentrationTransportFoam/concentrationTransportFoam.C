@@ -41,6 +41,7 @@ Description
 #include "proppantBalanceFile.H"
 #include "fixedFluxPressureFvPatchScalarField.H"
 #include "proppantClosures.H"
+#include "caseParameterChecks.H"
 #include "kynchSettlingFlux.H"
 #include "upwind.H"
 #include "boundedFluxLimiter.H"

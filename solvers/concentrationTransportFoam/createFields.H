@@ -12,6 +12,7 @@ IOdictionary caseParameters
 );
 
 const proppantClosures closures(caseParameters);
+checkCaseParameters(caseParameters, closures, runTime);
 const kynchSettlingFlux settling(closures);
 
 const Switch settlingOn(caseParameters.get<Switch>("settling"));
@@ -126,6 +127,7 @@ volScalarField C
              IOobject::AUTO_WRITE),
     mesh
 );
+checkVolumeFraction(C, closures);
 
 Info<< "Reading field p_rgh\n" << endl;
 volScalarField p_rgh

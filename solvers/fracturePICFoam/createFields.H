@@ -12,6 +12,7 @@ IOdictionary caseParameters
 );
 
 const proppantClosures closures(caseParameters);
+checkCaseParameters(caseParameters, closures, runTime);
 
 const dimensionedVector g
 (

@@ -34,6 +34,7 @@ Description
 #include "proppantBalanceFile.H"
 #include "basicKinematicMPPICCloud.H"
 #include "proppantClosures.H"
+#include "caseParameterChecks.H"
 
 int main(int argc, char *argv[])
 {

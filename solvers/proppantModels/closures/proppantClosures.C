@@ -4,33 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "proppantClosures.H"
-
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-Foam::scalar Foam::proppantClosures::readInRange
-(
-    const dictionary& dict,
-    const word& key,
-    const scalar minValue,
-    const scalar maxValue,
-    const scalar defaultValue
-)
-{
-    scalar value = defaultValue;
-    if (defaultValue == -GREAT || dict.found(key))
-    {
-        value = dict.get<scalar>(key);
-    }
-    if (!(value >= minValue && value <= maxValue))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Parameter '" << key << "' = " << value
-            << " is outside the allowed range [" << minValue << ", "
-            << maxValue << "] (SI units)" << exit(FatalIOError);
-    }
-    return value;
-}
-
+#include "caseParameterChecks.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 

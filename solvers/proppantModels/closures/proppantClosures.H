@@ -54,18 +54,6 @@ class proppantClosures
         scalar packingCutoffWidth_;
         scalar hinderedExponent_;
 
-    // Private member functions
-
-        //- Read a positive scalar, with a clear error naming the range
-        static scalar readInRange
-        (
-            const dictionary& dict,
-            const word& key,
-            const scalar minValue,
-            const scalar maxValue,
-            const scalar defaultValue = -GREAT
-        );
-
 
 public:
 
