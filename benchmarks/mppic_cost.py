@@ -214,6 +214,10 @@ def stock_cloud_properties(ours: Path, toolchain: Toolchain,
     expanded.unlink()
 
     solution = d["solution"]
+    # Ours caches the dual averaging's point volumes (cachedDual, same results); stock
+    # MPPICFoam has only its own dual.
+    if solution.get("averagingMethod") == "cachedDual":
+        solution["averagingMethod"] = "dual"
     solution["interpolationSchemes"] = {FIELD_NAMES.get(k, k): v
                                         for k, v in solution["interpolationSchemes"].items()}
     constant = dict(d["constantProperties"])

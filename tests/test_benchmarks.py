@@ -36,4 +36,5 @@ def test_mppic_benchmark_reports_ratio_parcels_and_sensitivity():
     assert r["ratio"] > 0
     assert r["injected_match"] is True
     assert set(r["sensitivity_parcelsPerCell"]) == {"parcelsPerCell 10", "parcelsPerCell 20"}
+    assert all(v["status"] == "ok" for v in r["sensitivity_parcelsPerCell"].values())
     assert all(v["mean_per_occupied_cell"] > 0 for v in r["parcels_per_occupied_cell"].values())

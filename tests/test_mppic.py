@@ -93,3 +93,33 @@ def test_packing_guard_keeps_cells_near_close_packing(paper_mass):
     assert max_fraction.max() > 0.55  # a bank did form
     assert np.median(max_fraction[max_fraction > 0.5]) < 0.65
     assert max_fraction.max() < 0.7
+
+
+def test_cached_dual_averaging_equals_openfoams_dual(tmp_path):
+    # cachedDual (the template's default) only caches the point volumes that dual
+    # recomputes for every average: the same arithmetic, so the same fields and parcels.
+    from harness.config import paper_case
+    from harness.render import render_case
+    from harness.runner import run_case
+
+    case = paper_case(1000)
+    for name, value in (("endTime", 0.5), ("writeInterval", 0.5), ("cellsX", 20),
+                        ("cellsY", 5)):
+        case.set(name, value)
+    runs = {}
+    for method in ("cachedDual", "dual"):
+        case_dir = render_case(case, METHOD, tmp_path / method)
+        cloud = case_dir / "constant" / "kinematicCloudProperties"
+        text = cloud.read_text()
+        assert "averagingMethod cachedDual;" in text
+        cloud.write_text(text.replace("averagingMethod cachedDual;", f"averagingMethod {method};"))
+        assert run_case(case_dir).ok
+        runs[method] = case_dir
+    grid = read_grid(runs["dual"])
+    a = read_field(runs["cachedDual"], "0.5", "alphaP", grid)
+    b = read_field(runs["dual"], "0.5", "alphaP", grid)
+    assert a.max() > 0.1  # parcels are in the slot
+    assert np.array_equal(a, b)
+    ca, cb = read_cloud(runs["cachedDual"], "0.5"), read_cloud(runs["dual"], "0.5")
+    assert len(ca.n_particle) == len(cb.n_particle) >= 100
+    assert np.array_equal(ca.positions, cb.positions)

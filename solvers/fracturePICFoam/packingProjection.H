@@ -40,13 +40,24 @@ if (projection.active)
         volP[p.cell()] += p.nParticle()*p.volume();
     }
     const scalar thetaBefore = gMax(volP/V);
-    List<DynamicList<parcelType*>> cellParcels;
-    if (thetaBefore > packed + projection.tolerance)
+    auto isDonor = [&](const label celli)
     {
-        cellParcels.setSize(mesh.nCells());
-        for (parcelType& p : kinematicCloud)
+        return volP[celli] > (packed + projection.tolerance)*V[celli];
+    };
+    // The lists are built by the same test that picks the donors (a test on
+    // thetaBefore instead missed a cell at the limit to round-off, and the
+    // sweep then read the empty list: a segfault with parcelsPerCell 20).
+    List<DynamicList<parcelType*>> cellParcels;
+    forAll(volP, celli)
+    {
+        if (isDonor(celli))
         {
-            cellParcels[p.cell()].append(&p);
+            cellParcels.setSize(mesh.nCells());
+            for (parcelType& p : kinematicCloud)
+            {
+                cellParcels[p.cell()].append(&p);
+            }
+            break;
         }
     }
 
@@ -57,7 +68,7 @@ if (projection.active)
         DynamicList<label> donors;
         forAll(volP, celli)
         {
-            if (volP[celli] > (packed + projection.tolerance)*V[celli])
+            if (isDonor(celli))
             {
                 donors.append(celli);
             }
