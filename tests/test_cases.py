@@ -136,3 +136,22 @@ def test_a_volume_fraction_above_packing_in_0_stops_the_solver(tmp_path):
     assert result.status == "failed", result
     assert ("Field C at time 0, cells: values in [0, 0.7] are outside the allowed range "
             "[0, 0.6] (closePacking)") in (case_dir / "log.concentrationTransportFoam").read_text()
+
+
+def test_the_solvers_check_the_ranges_of_the_harness():
+    # solvers/proppantModels/caseChecks keeps its own copy of the ranges (C++ cannot read
+    # config.py); this keeps the two copies the same.
+    import re
+    from pathlib import Path
+
+    source = (Path(__file__).resolve().parents[1] / "solvers" / "proppantModels" / "caseChecks"
+              / "caseParameterChecks.C").read_text()
+    entries = re.findall(r'\{"(\w+)", ([^,{}]+), ([^,{}]+)\}', source)
+    assert len(entries) >= 15
+    for name, low, high in entries:
+        spec = PARAMETERS[name]
+        assert float(low) == spec.low, name
+        if high.strip() == "Ccp":  # tied to closePacking, as config.py checks too
+            assert spec.high >= PARAMETERS["closePacking"].high, name
+        else:
+            assert float(high) == spec.high, name

@@ -81,12 +81,6 @@ const bool boundedConvection
     boundedConvectionMode == "on"
  || (boundedConvectionMode == "auto" && WENO5Convection)
 );
-if (maxCourant <= 0 || maxCourant > 1)
-{
-    FatalIOErrorInFunction(caseParameters)
-        << "maxCourant = " << maxCourant << " is outside (0, 1]"
-        << exit(FatalIOError);
-}
 
 const dimensionedVector g
 (

@@ -30,12 +30,6 @@ const scalar minFluidFraction
 (
     caseParameters.get<scalar>("minFluidFraction")
 );
-if (minFluidFraction <= 0 || minFluidFraction >= 1)
-{
-    FatalIOErrorInFunction(caseParameters)
-        << "minFluidFraction = " << minFluidFraction << " is outside (0, 1)"
-        << exit(FatalIOError);
-}
 const Switch wallFrictionOn(caseParameters.get<Switch>("wallFriction"));
 
 Info<< "Reading field U (fluid velocity)\n" << endl;

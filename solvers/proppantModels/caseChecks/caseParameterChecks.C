@@ -37,17 +37,27 @@ void Foam::checkCaseParameters
     const Time& runTime
 )
 {
-    // name, lower, upper: the ranges of harness/config.py
+    // name, lower, upper: the ranges of harness/config.py (a test compares them)
     const scalar Ccp = closures.closePacking();
     const std::initializer_list<std::tuple<const char*, scalar, scalar>> ranges
     {
+        {"length", 1e-3, 1e4},
+        {"height", 1e-3, 1e3},
+        {"aperture", 1e-5, 0.1},
         {"inletVelocity", 0, 100},
         {"inletConcentration", 0, Ccp},
         {"initialConcentration", 0, Ccp},
         {"leakOffRate", 0, 1e3},
+        {"parcelsPerCell", 0.1, 1e4},
+        {"wallDampingScale", 0, 1e3},
+        {"minFluidFraction", 0.01, 0.9},
+        {"particleStressPSolid", 1e-3, 1e6},
+        {"particleStressBeta", 1, 10},
+        {"particleStressEps", 1e-9, 1},
         {"endTime", 1e-6, 1e6},
         {"deltaT", 1e-8, 10},
-        {"writeInterval", 1e-6, 1e6}
+        {"writeInterval", 1e-6, 1e6},
+        {"maxCourant", 1e-3, 1}
     };
     for (const auto& r : ranges)
     {
