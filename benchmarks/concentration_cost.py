@@ -84,10 +84,10 @@ SIMPLE { nNonOrthogonalCorrectors 0; }
 PROFILING = "\nprofiling { active true; cpuInfo false; memInfo false; sysInfo false; }\n"
 
 
-def per_step_cost(app: str, case_dir: Path, steps: int, dt: float, toolchain: Toolchain) -> float:
-    """Seconds per step of `steps` steps of app in case_dir from the initial fields: the time
-    loop's own timer (OpenFOAM profiling, trigger `time.run()`) over its calls, so start-up
-    and mesh reading are left out."""
+def profile_run(app: str, case_dir: Path, steps: int, dt: float,
+                toolchain: Toolchain) -> list[dict]:
+    """Run `steps` steps of app in case_dir from the initial fields with OpenFOAM's profiling
+    on; its triggers (description, calls, totalTime [s]), read once."""
     for d in case_dir.iterdir():
         if d.is_dir() and d.name not in ("0", "0.orig", "constant", "system"):
             shutil.rmtree(d)
@@ -100,14 +100,6 @@ def per_step_cost(app: str, case_dir: Path, steps: int, dt: float, toolchain: To
     out = toolchain.run([app], cwd=case_dir)
     if out.returncode != 0:
         raise SystemExit(f"{app} failed in {case_dir}:\n{out.stdout[-2000:]}{out.stderr[-2000:]}")
-    loop = [s for s in profiled_sections(app, case_dir) if s["description"].startswith("time.run()")]
-    if not loop or loop[0]["calls"] != steps:
-        raise SystemExit(f"{app}: profiling of the time loop missing or not {steps} steps")
-    return loop[0]["totalTime"] / steps
-
-
-def profiled_sections(app: str, case_dir: Path) -> list[dict]:
-    """The profiling triggers of the last run in case_dir: description, calls, totalTime [s]."""
     written = sorted((p for p in case_dir.glob("*/uniform/profiling")),
                      key=lambda p: float(p.parts[-3]))
     if not written:
@@ -118,12 +110,34 @@ def profiled_sections(app: str, case_dir: Path) -> list[dict]:
             for k in triggers]
 
 
-def stage_costs(case_dir: Path, steps: int) -> dict[str, float]:
+def loop_cost(sections: list[dict], app: str, steps: int) -> float:
+    """Seconds per step of the time loop's own timer (trigger `time.run()`), so start-up
+    and mesh reading are left out."""
+    loop = [s for s in sections if s["description"].startswith("time.run()")]
+    if not loop or loop[0]["calls"] != steps:
+        raise SystemExit(f"{app}: profiling of the time loop missing or not {steps} steps")
+    return loop[0]["totalTime"] / steps
+
+
+def per_step_cost(app: str, case_dir: Path, steps: int, dt: float, toolchain: Toolchain) -> float:
+    """Seconds per step of `steps` steps of app in case_dir (profile_run, loop_cost)."""
+    return loop_cost(profile_run(app, case_dir, steps, dt, toolchain), app, steps)
+
+
+def stage_costs(sections: list[dict], steps: int) -> dict[str, float]:
     """Seconds per step in each of our solver's stages (its addProfiling sections)."""
     prefix = "concentrationTransport::"
     return {s["description"][len(prefix):]: s["totalTime"] / steps
-            for s in profiled_sections("concentrationTransportFoam", case_dir)
-            if s["description"].startswith(prefix)}
+            for s in sections if s["description"].startswith(prefix)}
+
+
+def add_case_arguments(ap: argparse.ArgumentParser) -> None:
+    """The paper-case flags the concentration benchmarks share."""
+    ap.add_argument("--re", type=float, default=1000.0)
+    ap.add_argument("--cells", type=int, nargs=2, default=(100, 25))
+    ap.add_argument("--end-time", type=float, default=4.0)
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--json", action="store_true")
 
 
 def stock_case(ours: Path, dest: Path, toolchain: Toolchain) -> Path:
@@ -142,13 +156,9 @@ def stock_case(ours: Path, dest: Path, toolchain: Toolchain) -> Path:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--re", type=float, default=1000.0)
-    ap.add_argument("--cells", type=int, nargs=2, default=(100, 25))
-    ap.add_argument("--end-time", type=float, default=4.0)
-    ap.add_argument("--repeat", type=int, default=3)
+    add_case_arguments(ap)
     ap.add_argument("--scheme", default="vanLeer",
                     help="our div(phiS,C) scheme (default vanLeer, as the stock case)")
-    ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
 
     toolchain = Toolchain.locate()
@@ -170,9 +180,11 @@ def main() -> None:
         ours_runs, stock_runs = [], []
         stages = {}
         for _ in range(max(1, args.repeat)):
-            ours_runs.append(per_step_cost("concentrationTransportFoam", ours, steps, dt, toolchain))
+            app = "concentrationTransportFoam"
+            sections = profile_run(app, ours, steps, dt, toolchain)
+            ours_runs.append(loop_cost(sections, app, steps))
             if ours_runs[-1] == min(ours_runs):
-                stages = stage_costs(ours, steps)
+                stages = stage_costs(sections, steps)
             stock_runs.append(per_step_cost("scalarTransportFoam", stock, steps, dt, toolchain))
         ours_cost, stock_cost = min(ours_runs), min(stock_runs)
     report = {

@@ -70,11 +70,7 @@ def field_difference(a: Path, b: Path) -> float:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--re", type=float, default=1000.0)
-    ap.add_argument("--cells", type=int, nargs=2, default=(100, 25))
-    ap.add_argument("--end-time", type=float, default=4.0)
-    ap.add_argument("--repeat", type=int, default=3)
-    ap.add_argument("--json", action="store_true")
+    concentration_cost.add_case_arguments(ap)
     args = ap.parse_args()
 
     toolchain = Toolchain.locate()

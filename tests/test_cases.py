@@ -1,6 +1,8 @@
 """Case parameters, rendering and the OpenFOAM-native workflow (edit, rerun)."""
 
+import re
 import subprocess
+from pathlib import Path
 
 import pytest
 from foamlib import FoamFile
@@ -141,9 +143,6 @@ def test_a_volume_fraction_above_packing_in_0_stops_the_solver(tmp_path):
 def test_the_solvers_check_the_ranges_of_the_harness():
     # solvers/proppantModels/caseChecks keeps its own copy of the ranges (C++ cannot read
     # config.py); this keeps the two copies the same.
-    import re
-    from pathlib import Path
-
     source = (Path(__file__).resolve().parents[1] / "solvers" / "proppantModels" / "caseChecks"
               / "caseParameterChecks.C").read_text()
     entries = re.findall(r'\{"(\w+)", ([^,{}]+), ([^,{}]+)\}', source)

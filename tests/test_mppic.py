@@ -5,7 +5,10 @@ import numpy as np
 import pytest
 
 from harness.closures import Closures, closed_box_slip, faxen_factor, wall_damping_rate
+from harness.config import paper_case
 from harness.fields import read_balance, read_cloud, read_field, read_grid, time_names
+from harness.render import render_case
+from harness.runner import run_case
 from harness.verify import hele_shaw, mass, settling
 
 METHOD = "mppic"
@@ -98,10 +101,6 @@ def test_packing_guard_keeps_cells_near_close_packing(paper_mass):
 def test_cached_dual_averaging_equals_openfoams_dual(tmp_path):
     # cachedDual (the template's default) only caches the point volumes that dual
     # recomputes for every average: the same arithmetic, so the same fields and parcels.
-    from harness.config import paper_case
-    from harness.render import render_case
-    from harness.runner import run_case
-
     case = paper_case(1000)
     for name, value in (("endTime", 0.5), ("writeInterval", 0.5), ("cellsX", 20),
                         ("cellsY", 5)):
