@@ -7,7 +7,7 @@ BUILD ?= $(CURDIR)/build
 VENV  := $(CURDIR)/.venv
 PYTEST_ARGS ?=
 
-.PHONY: setup system openfoam-source solvers venv run test clean
+.PHONY: setup system openfoam-source solvers venv run test lint clean
 
 setup: system openfoam-source solvers venv
 
@@ -26,8 +26,14 @@ venv: system
 run: setup
 	@$(VENV)/bin/harness run --re 1000
 
-test: setup
+# Lint, format check and type check first (seconds), then the tests.
+test: setup lint
 	@$(VENV)/bin/python -m pytest $(PYTEST_ARGS)
+
+lint: venv
+	@$(VENV)/bin/ruff check harness tests benchmarks
+	@$(VENV)/bin/ruff format --check harness tests benchmarks
+	@$(VENV)/bin/mypy
 
 # Removes build products and the venv; run folders under reports/ are kept.
 clean:

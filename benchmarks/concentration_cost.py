@@ -26,16 +26,19 @@ from pathlib import Path
 
 from foamlib import FoamFile
 
-from harness.config import paper_case
-from harness.openfoam import Toolchain
-from harness.render import render_case
-from harness.runner import run_case
+from harness.case.case import paper_case
+from harness.case.render import render_case
+from harness.run.runner import run_case
+from harness.toolchain import Toolchain
 
 HEADER = """FoamFile {{ version 2.0; format ascii; class {cls}; object {obj}; }}
 """
 
 STOCK_FILES = {
-    "0/T": ("volScalarField", "T", """#include "<constant>/caseParameters"
+    "0/T": (
+        "volScalarField",
+        "T",
+        """#include "<constant>/caseParameters"
 dimensions [0 0 0 0 0 0 0];
 internalField uniform 0;
 boundaryField
@@ -46,8 +49,12 @@ boundaryField
     bottom { type zeroGradient; }
     frontAndBack { type empty; }
 }
-"""),
-    "0/U": ("volVectorField", "U", """#include "<constant>/caseParameters"
+""",
+    ),
+    "0/U": (
+        "volVectorField",
+        "U",
+        """#include "<constant>/caseParameters"
 dimensions [0 1 -1 0 0 0 0];
 internalField uniform ($inletVelocity 0 0);
 boundaryField
@@ -58,56 +65,86 @@ boundaryField
     bottom { type slip; }
     frontAndBack { type empty; }
 }
-"""),
+""",
+    ),
     "constant/transportProperties": ("dictionary", "transportProperties", "DT 0;\n"),
-    "system/controlDict": ("dictionary", "controlDict", """#include "<constant>/caseParameters"
+    "system/controlDict": (
+        "dictionary",
+        "controlDict",
+        """#include "<constant>/caseParameters"
 application scalarTransportFoam;
 startFrom startTime; startTime 0; stopAt endTime;
 writeControl adjustableRunTime; writeFormat ascii; writePrecision 10; timeFormat general;
 runTimeModifiable false;
-"""),
-    "system/fvSchemes": ("dictionary", "fvSchemes", """ddtSchemes { default Euler; }
+""",
+    ),
+    "system/fvSchemes": (
+        "dictionary",
+        "fvSchemes",
+        """ddtSchemes { default Euler; }
 gradSchemes { default Gauss linear; }
 divSchemes { default none; div(phi,T) Gauss vanLeer; }
 laplacianSchemes { default Gauss linear corrected; }
 interpolationSchemes { default linear; }
 snGradSchemes { default corrected; }
-"""),
-    "system/fvSolution": ("dictionary", "fvSolution", """solvers
+""",
+    ),
+    "system/fvSolution": (
+        "dictionary",
+        "fvSolution",
+        """solvers
 {
     T { solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }
 }
 SIMPLE { nNonOrthogonalCorrectors 0; }
-"""),
+""",
+    ),
 }
 
 PROFILING = "\nprofiling { active true; cpuInfo false; memInfo false; sysInfo false; }\n"
 
 
-def profile_run(app: str, case_dir: Path, steps: int, dt: float,
-                toolchain: Toolchain) -> list[dict]:
+def profile_run(
+    app: str, case_dir: Path, steps: int, dt: float, toolchain: Toolchain
+) -> list[dict]:
     """Run `steps` steps of app in case_dir from the initial fields with OpenFOAM's profiling
     on; its triggers (description, calls, totalTime [s]), read once."""
     for d in case_dir.iterdir():
         if d.is_dir() and d.name not in ("0", "0.orig", "constant", "system"):
             shutil.rmtree(d)
     for entry in ("endTime", "writeInterval"):
-        toolchain.run(["foamDictionary", "-entry", entry, "-set", repr(steps * dt),
-                       "constant/caseParameters"], cwd=case_dir, check=True)
+        toolchain.run(
+            [
+                "foamDictionary",
+                "-entry",
+                entry,
+                "-set",
+                repr(steps * dt),
+                "constant/caseParameters",
+            ],
+            cwd=case_dir,
+            check=True,
+        )
     control = case_dir / "system" / "controlDict"
     if "profiling" not in control.read_text():
         control.write_text(control.read_text() + PROFILING)
     out = toolchain.run([app], cwd=case_dir)
     if out.returncode != 0:
         raise SystemExit(f"{app} failed in {case_dir}:\n{out.stdout[-2000:]}{out.stderr[-2000:]}")
-    written = sorted((p for p in case_dir.glob("*/uniform/profiling")),
-                     key=lambda p: float(p.parts[-3]))
+    written = sorted(
+        (p for p in case_dir.glob("*/uniform/profiling")), key=lambda p: float(p.parts[-3])
+    )
     if not written:
         raise SystemExit(f"{app}: no profiling written in {case_dir}")
     triggers = FoamFile(written[-1])["profiling"]
-    return [{"description": str(triggers[k]["description"]).strip("\""),
-             "calls": int(triggers[k]["calls"]), "totalTime": float(triggers[k]["totalTime"])}
-            for k in triggers]
+    return [
+        {
+            "description": str(triggers[k]["description"]).strip('"'),
+            "calls": int(triggers[k]["calls"]),
+            "totalTime": float(triggers[k]["totalTime"]),
+        }
+        for k in triggers
+    ]
 
 
 def loop_cost(sections: list[dict], app: str, steps: int) -> float:
@@ -127,8 +164,11 @@ def per_step_cost(app: str, case_dir: Path, steps: int, dt: float, toolchain: To
 def stage_costs(sections: list[dict], steps: int) -> dict[str, float]:
     """Seconds per step in each of our solver's stages (its addProfiling sections)."""
     prefix = "concentrationTransport::"
-    return {s["description"][len(prefix):]: s["totalTime"] / steps
-            for s in sections if s["description"].startswith(prefix)}
+    return {
+        s["description"][len(prefix) :]: s["totalTime"] / steps
+        for s in sections
+        if s["description"].startswith(prefix)
+    }
 
 
 def add_case_arguments(ap: argparse.ArgumentParser) -> None:
@@ -157,8 +197,11 @@ def stock_case(ours: Path, dest: Path, toolchain: Toolchain) -> Path:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     add_case_arguments(ap)
-    ap.add_argument("--scheme", default="vanLeer",
-                    help="our div(phiS,C) scheme (default vanLeer, as the stock case)")
+    ap.add_argument(
+        "--scheme",
+        default="vanLeer",
+        help="our div(phiS,C) scheme (default vanLeer, as the stock case)",
+    )
     args = ap.parse_args()
 
     toolchain = Toolchain.locate()
@@ -176,7 +219,7 @@ def main() -> None:
             raise SystemExit(result.message)
         stock = stock_case(ours, Path(tmp) / "stock", toolchain)
         dt = case.parameters["deltaT"]
-        steps = int(round(args.end_time / dt))
+        steps = round(args.end_time / dt)
         ours_runs, stock_runs = [], []
         stages = {}
         for _ in range(max(1, args.repeat)):
@@ -188,12 +231,17 @@ def main() -> None:
             stock_runs.append(per_step_cost("scalarTransportFoam", stock, steps, dt, toolchain))
         ours_cost, stock_cost = min(ours_runs), min(stock_runs)
     report = {
-        "mesh": f"{args.cells[0]} x {args.cells[1]}", "reynolds": args.re, "steps": steps,
-        "scheme": args.scheme, "time_integration": case.parameters["timeIntegration"],
+        "mesh": f"{args.cells[0]} x {args.cells[1]}",
+        "reynolds": args.re,
+        "steps": steps,
+        "scheme": args.scheme,
+        "time_integration": case.parameters["timeIntegration"],
         "concentrationTransportFoam_s_per_step": ours_cost,
         "scalarTransportFoam_s_per_step": stock_cost,
-        "ratio": ours_cost / stock_cost, "target_ratio": 3.0, "repeats": len(ours_runs),
-        "ratio_per_run": [o / s for o, s in zip(ours_runs, stock_runs)],
+        "ratio": ours_cost / stock_cost,
+        "target_ratio": 3.0,
+        "repeats": len(ours_runs),
+        "ratio_per_run": [o / s for o, s in zip(ours_runs, stock_runs, strict=True)],
         # where our fastest run spent its time (pEqn: pressure, CEqn: concentration update,
         # properties: viscosity, density and the balance)
         "concentrationTransportFoam_stage_s_per_step": stages,

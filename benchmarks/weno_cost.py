@@ -8,8 +8,9 @@ results at 4 s, measured in one run (not a timed test).
 
 Per-step cost = the time loop's own profiler over its N steps (as in concentration_cost.py),
 so start-up and mesh reading are left out; the variants run alternately --repeat times and
-each variant's fastest run counts. The full runs (written every end-time/4) are measured with harness.metrics.measure
-(bottom/top front at the slurry threshold, bank height), and the end fields compared (L1).
+each variant's fastest run counts. The full runs (written every end-time/4) are measured
+with harness.results.metrics.measure (bottom/top front at the slurry threshold, bank
+height), and the end fields compared (L1).
 """
 
 from __future__ import annotations
@@ -19,13 +20,14 @@ import json
 import tempfile
 from pathlib import Path
 
-import concentration_cost  # noqa: E402  (this folder is on sys.path when run as a script)
-from harness import metrics
-from harness.config import paper_case
-from harness.fields import read_field, read_grid, time_names
-from harness.openfoam import Toolchain
-from harness.render import render_case
-from harness.runner import run_case
+import concentration_cost
+
+from harness.case.case import paper_case
+from harness.case.render import render_case
+from harness.results import metrics
+from harness.results.fields import read_field, read_grid, time_names
+from harness.run.runner import run_case
+from harness.toolchain import Toolchain
 
 VARIANTS = {
     "WENO5+RK3+limiter": {"convectionScheme": "WENO5", "timeIntegration": "RK3"},
@@ -35,18 +37,19 @@ VARIANTS = {
 APP = "concentrationTransportFoam"
 
 
-def set_entry(case_dir: Path, entry: str, value: str, toolchain: Toolchain) -> None:
-    toolchain.run(["foamDictionary", "-entry", entry, "-set", value,
-                   "constant/caseParameters"], cwd=case_dir, check=True)
-
-
 def per_step_cost(case_dir: Path, steps: int, dt: float, toolchain: Toolchain) -> float:
     """Seconds per step from the time loop's own profiler (concentration_cost.py)."""
     return concentration_cost.per_step_cost(APP, case_dir, steps, dt, toolchain)
 
 
-KEYS = ("bottom_front", "top_front", "bank_height_max", "bank_height_mean", "bank_area",
-        "inventory")
+KEYS = (
+    "bottom_front",
+    "top_front",
+    "bank_height_max",
+    "bank_height_mean",
+    "bank_area",
+    "inventory",
+)
 
 
 def fronts(case_dir: Path, close_packing: float, inlet: float) -> dict:
@@ -79,10 +82,13 @@ def main() -> None:
         dirs = {}
         for name, settings in VARIANTS.items():
             case = paper_case(args.re)
-            for key, value in {"cellsX": args.cells[0], "cellsY": args.cells[1],
-                               "endTime": args.end_time,
-                               "writeInterval": args.end_time / 4,
-                               **settings}.items():
+            for key, value in {
+                "cellsX": args.cells[0],
+                "cellsY": args.cells[1],
+                "endTime": args.end_time,
+                "writeInterval": args.end_time / 4,
+                **settings,
+            }.items():
                 case.set(key, value)
             dest = Path(tmp) / name.replace("+", "-")
             render_case(case, "concentration", dest, toolchain)
@@ -93,40 +99,51 @@ def main() -> None:
         p = case.parameters
         report["results"] = {
             name: fronts(dirs[name], p["closePacking"], p["inletConcentration"])
-            for name in ("WENO5+RK3+limiter", "vanLeer+Euler", "vanLeer+RK3")}
+            for name in ("WENO5+RK3+limiter", "vanLeer+Euler", "vanLeer+RK3")
+        }
         report["l1_difference_WENO5_vs_vanLeer_Euler_at_end"] = field_difference(
-            dirs["WENO5+RK3+limiter"], dirs["vanLeer+Euler"])
+            dirs["WENO5+RK3+limiter"], dirs["vanLeer+Euler"]
+        )
         report["l1_difference_vanLeer_RK3_vs_Euler_at_end"] = field_difference(
-            dirs["vanLeer+RK3"], dirs["vanLeer+Euler"])
+            dirs["vanLeer+RK3"], dirs["vanLeer+Euler"]
+        )
 
         dt = p["deltaT"]
-        steps = int(round(args.end_time / dt))
+        steps = round(args.end_time / dt)
         runs: dict[str, list[float]] = {name: [] for name in VARIANTS}
         for _ in range(max(1, args.repeat)):
             for name, case_dir in dirs.items():
                 runs[name].append(per_step_cost(case_dir, steps, dt, toolchain))
     cost = {name: min(r) for name, r in runs.items()}
-    report.update({
-        "steps": steps, "repeats": max(1, args.repeat),
-        "s_per_step": cost,
-        "ratio_WENO5_to_vanLeer_Euler": cost["WENO5+RK3+limiter"] / cost["vanLeer+Euler"],
-        "ratio_WENO5_to_vanLeer_RK3": cost["WENO5+RK3+limiter"] / cost["vanLeer+RK3"],
-        "ratio_vanLeer_RK3_to_Euler": cost["vanLeer+RK3"] / cost["vanLeer+Euler"],
-        "s_per_step_per_run": runs,
-    })
+    report.update(
+        {
+            "steps": steps,
+            "repeats": max(1, args.repeat),
+            "s_per_step": cost,
+            "ratio_WENO5_to_vanLeer_Euler": cost["WENO5+RK3+limiter"] / cost["vanLeer+Euler"],
+            "ratio_WENO5_to_vanLeer_RK3": cost["WENO5+RK3+limiter"] / cost["vanLeer+RK3"],
+            "ratio_vanLeer_RK3_to_Euler": cost["vanLeer+RK3"] / cost["vanLeer+Euler"],
+            "s_per_step_per_run": runs,
+        }
+    )
     if args.json:
         print(json.dumps(report, indent=2))
         return
     for name, c in cost.items():
         print(f"{name:20s} {c * 1e3:8.3f} ms/step")
-    for key in ("ratio_WENO5_to_vanLeer_Euler", "ratio_WENO5_to_vanLeer_RK3",
-                "ratio_vanLeer_RK3_to_Euler"):
+    for key in (
+        "ratio_WENO5_to_vanLeer_Euler",
+        "ratio_WENO5_to_vanLeer_RK3",
+        "ratio_vanLeer_RK3_to_Euler",
+    ):
         print(f"{key:30s} {report[key]:.3f}")
     for name, by_time in report["results"].items():
         for t, m in by_time.items():
-            print(f"{name:20s} t={t} s: bottom front {m['bottom_front']:.4f} m, top front "
-                  f"{m['top_front']:.4f} m, bank height max {m['bank_height_max']:.4f} m, "
-                  f"mean {m['bank_height_mean']:.4f} m")
+            print(
+                f"{name:20s} t={t} s: bottom front {m['bottom_front']:.4f} m, top front "
+                f"{m['top_front']:.4f} m, bank height max {m['bank_height_max']:.4f} m, "
+                f"mean {m['bank_height_mean']:.4f} m"
+            )
 
 
 if __name__ == "__main__":

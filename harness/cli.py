@@ -7,8 +7,13 @@ import json
 import math
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from .errors import HarnessError, NotYetAvailable
+from .case.methods import KEYS, METHODS
+from .errors import HarnessError, UsageError
+
+if TYPE_CHECKING:
+    from .case.case import Case
 
 SUBCOMMANDS = {
     "run": "render, mesh and run a case with one or both methods",
@@ -17,10 +22,8 @@ SUBCOMMANDS = {
     "compare": "report two finished cases against each other",
     "validate": "run every verification check, a grid study and the paper table",
     "sweep": "run both methods over a list of Reynolds numbers",
-    "doctor": "show OpenFOAM, solver build, Python and rendering status",
+    "doctor": "show what is installed and built (OpenFOAM, our solvers, Python packages)",
 }
-SUBCOMMANDS_AVAILABLE = set(SUBCOMMANDS)
-METHOD_CHOICES = ("concentration", "mppic")
 
 
 def _positive(text: str) -> float:
@@ -35,51 +38,87 @@ def _positive(text: str) -> float:
 
 def _add_run(p: argparse.ArgumentParser) -> None:
     src = p.add_mutually_exclusive_group()
-    src.add_argument("--re", type=_positive, metavar="N",
-                     help="paper case at Reynolds number N: muFluid = rhoFluid U w / N")
+    src.add_argument(
+        "--re",
+        type=_positive,
+        metavar="N",
+        help="paper case at Reynolds number N: muFluid = rhoFluid U w / N",
+    )
     src.add_argument("--case", metavar="FILE", help="case file (TOML) or a name under cases/")
-    src.add_argument("--case-dir", type=Path, metavar="PATH",
-                     help="rerun a generated case (or run folder) exactly as it is on disk: "
-                          "./Allclean, ./Allrun, no re-rendering; the report goes into PATH")
-    p.add_argument("--method", choices=METHOD_CHOICES + ("both",), default="both")
+    src.add_argument(
+        "--case-dir",
+        type=Path,
+        metavar="PATH",
+        help="rerun a generated case (or run folder) exactly as it is on disk: "
+        "./Allclean, ./Allrun, no re-rendering; the report goes into PATH",
+    )
+    p.add_argument("--method", choices=KEYS + ("both",), default="both")
     p.add_argument("--out", type=Path, metavar="DIR", help="run folder (default under reports/)")
     p.add_argument("--end-time", type=_positive, metavar="T", help="simulated time [s]")
     p.add_argument("--cells", type=int, nargs=2, metavar=("NX", "NY"), help="mesh cells")
-    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                   help="override any case parameter (repeatable); see cases/*.toml")
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="override any case parameter (repeatable); see cases/*.toml",
+    )
     p.add_argument("--force", action="store_true", help="replace an existing run folder")
     p.add_argument("--quiet", action="store_true", help="no progress display")
-    p.add_argument("--watchdog", type=_positive, default=300.0, metavar="S",
-                   help="stop a solver whose log has not advanced for S seconds (default 300)")
+    p.add_argument(
+        "--watchdog",
+        type=_positive,
+        default=300.0,
+        metavar="S",
+        help="stop a solver whose log has not advanced for S seconds (default 300)",
+    )
 
 
 def _add_verify(p: argparse.ArgumentParser) -> None:
-    from .verify import CHECKS
+    from .checks.verify import CHECKS
 
     p.add_argument("check", choices=CHECKS)
-    p.add_argument("--method", choices=METHOD_CHOICES, default="concentration")
+    p.add_argument("--method", choices=KEYS, default="concentration")
     p.add_argument("--viscosity", type=_positive, metavar="MU", help="fluid viscosity [Pa s]")
     p.add_argument("--diameter", type=_positive, metavar="D", help="particle diameter [m]")
-    p.add_argument("--concentration", type=float, metavar="C0",
-                   help="particle volume fraction of the suspension")
-    p.add_argument("--scheme", choices=("WENO5", "vanLeer", "upwind"),
-                   help="advection check: the div(phiS,C) scheme (default WENO5)")
-    p.add_argument("--out", type=Path, metavar="DIR", help="work folder (default under reports/verify/)")
+    p.add_argument(
+        "--concentration",
+        type=float,
+        metavar="C0",
+        help="particle volume fraction of the suspension",
+    )
+    p.add_argument(
+        "--scheme",
+        choices=("WENO5", "vanLeer", "upwind"),
+        help="advection check: the div(phiS,C) scheme (default WENO5)",
+    )
+    p.add_argument(
+        "--out", type=Path, metavar="DIR", help="work folder (default under reports/verify/)"
+    )
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
 def _add_report(p: argparse.ArgumentParser) -> None:
-    p.add_argument("run_dir", type=Path, metavar="RUN_DIR",
-                   help="a run folder with results/ (from harness run or compare)")
+    p.add_argument(
+        "run_dir",
+        type=Path,
+        metavar="RUN_DIR",
+        help="a run folder with results/ (from harness run or compare)",
+    )
 
 
 def _add_compare(p: argparse.ArgumentParser) -> None:
     p.add_argument("case_a", type=Path, metavar="DIR_A", help="a finished case folder")
     p.add_argument("case_b", type=Path, metavar="DIR_B", help="another finished case folder")
-    p.add_argument("--labels", nargs=2, metavar=("A", "B"),
-                   help="names in the report (default: the methods, or the folder names)")
-    p.add_argument("--out", type=Path, metavar="DIR",
-                   help="report folder (default reports/compare-<time>)")
+    p.add_argument(
+        "--labels",
+        nargs=2,
+        metavar=("A", "B"),
+        help="names in the report (default: the methods, or the folder names)",
+    )
+    p.add_argument(
+        "--out", type=Path, metavar="DIR", help="report folder (default reports/compare-<time>)"
+    )
     p.add_argument("--force", action="store_true", help="replace an existing report folder")
 
 
@@ -87,37 +126,60 @@ def _reynolds_list(text: str) -> list[float]:
     try:
         values = [float(v) for v in text.split(",") if v.strip()]
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected comma-separated numbers, got {text!r}")
+        raise argparse.ArgumentTypeError(
+            f"expected comma-separated numbers, got {text!r}"
+        ) from None
     if not values or any(not (0 < v <= 1e7) for v in values):
         raise argparse.ArgumentTypeError(f"Reynolds numbers must be in (0, 1e7], got {text!r}")
     return sorted(set(values))
 
 
 def _add_validate(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--quick", action="store_true",
-                   help="coarse grids and short times (what make test runs)")
-    p.add_argument("--out", type=Path, metavar="DIR",
-                   help="output folder (default reports/validate-<time>)")
+    p.add_argument(
+        "--quick", action="store_true", help="coarse grids and short times (what make test runs)"
+    )
+    p.add_argument(
+        "--out", type=Path, metavar="DIR", help="output folder (default reports/validate-<time>)"
+    )
     p.add_argument("--force", action="store_true", help="replace an existing output folder")
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.add_argument("--watchdog", type=_positive, default=300.0, metavar="S")
 
 
 def _add_sweep(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--re", type=_reynolds_list, required=True, metavar="LIST",
-                   help="comma-separated Reynolds numbers, e.g. 10,30,100,300,1000")
+    p.add_argument(
+        "--re",
+        type=_reynolds_list,
+        required=True,
+        metavar="LIST",
+        help="comma-separated Reynolds numbers, e.g. 10,30,100,300,1000",
+    )
     p.add_argument("--case", metavar="FILE", help="base case file (default: the paper case)")
-    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                   help="override any case parameter (repeatable)")
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="override any case parameter (repeatable)",
+    )
     p.add_argument("--end-time", type=_positive, metavar="T", help="simulated time [s]")
     p.add_argument("--cells", type=int, nargs=2, metavar=("NX", "NY"), help="mesh cells")
-    p.add_argument("--threshold", type=_positive, metavar="D",
-                   help="method-difference threshold for the crossover (default 0.02)")
-    p.add_argument("--uncertainty", type=float, metavar="U",
-                   help="relative uncertainty of the difference (default: a grid study at the "
-                        "Re nearest the crossover; give 0 to skip it)")
-    p.add_argument("--out", type=Path, metavar="DIR",
-                   help="output folder (default reports/sweep-<time>)")
+    p.add_argument(
+        "--threshold",
+        type=_positive,
+        metavar="D",
+        help="method-difference threshold for the crossover (default 0.02)",
+    )
+    p.add_argument(
+        "--uncertainty",
+        type=float,
+        metavar="U",
+        help="relative uncertainty of the difference (default: a grid study at the "
+        "Re nearest the crossover; give 0 to skip it)",
+    )
+    p.add_argument(
+        "--out", type=Path, metavar="DIR", help="output folder (default reports/sweep-<time>)"
+    )
     p.add_argument("--force", action="store_true", help="replace an existing output folder")
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.add_argument("--watchdog", type=_positive, default=300.0, metavar="S")
@@ -130,8 +192,14 @@ def build_parser() -> argparse.ArgumentParser:
         "(Zeng & Li 2020), on OpenFOAM. SI units everywhere.",
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    arguments = {"run": _add_run, "verify": _add_verify, "report": _add_report,
-                 "compare": _add_compare, "validate": _add_validate, "sweep": _add_sweep}
+    arguments = {
+        "run": _add_run,
+        "verify": _add_verify,
+        "report": _add_report,
+        "compare": _add_compare,
+        "validate": _add_validate,
+        "sweep": _add_sweep,
+    }
     for name, help_text in SUBCOMMANDS.items():
         p = sub.add_parser(name, help=help_text, description=help_text)
         if name in arguments:
@@ -139,10 +207,10 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _case_from_args(args, reynolds: float | None = None):
+def _case_from_args(args: argparse.Namespace, reynolds: float | None = None) -> Case:
     """The case of --case or the paper case at `reynolds` (default 1000), with --set,
     --end-time and --cells applied."""
-    from .config import load_case, paper_case, parse_assignment
+    from .case.case import load_case, paper_case, parse_assignment
 
     if args.case:
         case = load_case(args.case)
@@ -160,88 +228,107 @@ def _case_from_args(args, reynolds: float | None = None):
     return case.validate()
 
 
-def _cmd_run(args) -> int:
-    from . import pipeline
+def _cmd_run(args: argparse.Namespace) -> int:
+    from .run import pipeline
 
     if args.case_dir is not None:
-        ignored = [flag for flag, value in (("--end-time", args.end_time), ("--cells", args.cells),
-                                            ("--set", args.set), ("--out", args.out))
-                   if value]
+        ignored = [
+            flag
+            for flag, value in (
+                ("--end-time", args.end_time),
+                ("--cells", args.cells),
+                ("--set", args.set),
+                ("--out", args.out),
+            )
+            if value
+        ]
         if ignored or args.method != "both":
-            raise HarnessError(f"--case-dir reruns the case as it is on disk; edit its "
-                               f"dictionaries instead of {', '.join(ignored) or '--method'}")
+            raise UsageError(
+                f"--case-dir reruns the case as it is on disk; edit its "
+                f"dictionaries instead of {', '.join(ignored) or '--method'}"
+            )
         outcome = pipeline.rerun(args.case_dir, args.quiet, args.watchdog)
     else:
         case = _case_from_args(args, args.re)
-        outcome = pipeline.run(case, args.method, args.out, args.force, args.quiet,
-                               args.watchdog)
+        outcome = pipeline.run(case, args.method, args.out, args.force, args.quiet, args.watchdog)
     print("\n".join(outcome.lines()))
     return 0 if outcome.ok and outcome.report else 1
 
 
-def _cmd_report(args) -> int:
-    from .report import build_report
+def _cmd_report(args: argparse.Namespace) -> int:
+    from .report.run_report import build_report
 
     print(build_report(args.run_dir))
     return 0
 
 
-def _cmd_compare(args) -> int:
+def _cmd_compare(args: argparse.Namespace) -> int:
     import time
 
-    from . import compare
-    from .config import REPO_ROOT
-    from .pipeline import prepare_run_dir
+    from .case.case import REPO_ROOT
+    from .report.run_report import build_report
+    from .results.casedata import load
+    from .results.store import write_results
+    from .run.pipeline import prepare_run_dir
 
-    a, b = compare.load(args.case_a), compare.load(args.case_b)
+    a, b = load(args.case_a), load(args.case_b)
     if args.labels:
         a.label, b.label = args.labels
     elif a.label == b.label:
         a.label, b.label = _distinct_names(args.case_a, args.case_b)
     out = args.out or REPO_ROOT / "reports" / f"compare-{time.strftime('%Y%m%d-%H%M%S')}"
     out = prepare_run_dir(out, args.force)
-    compare.write_results([a, b], out, f"{a.label} vs {b.label}")
-    from .report import build_report
-
+    write_results([a, b], out, f"{a.label} vs {b.label}")
     print(build_report(out))
     return 0
 
 
-def _cmd_validate(args) -> int:
+def _cmd_validate(args: argparse.Namespace) -> int:
     import time
 
-    from .config import REPO_ROOT
-    from .pipeline import prepare_run_dir
-    from .validate import validate
+    from .case.case import REPO_ROOT
+    from .checks.validate import validate
+    from .run.pipeline import prepare_run_dir
 
     out = args.out or REPO_ROOT / "reports" / f"validate-{time.strftime('%Y%m%d-%H%M%S')}"
     out = prepare_run_dir(out, args.force)
     v, index = validate(out, quick=args.quick, quiet=args.quiet, watchdog=args.watchdog)
     for r in v.failures:
-        print(f"FAIL {r.name}: measured {r.measured}, expected {r.expected}, "
-              f"rel. error {r.rel_error} (tolerance {r.tolerance}) {r.note}")
-    print(f"validation ({v.mode}) {'passed' if v.passed else 'FAILED'}: "
-          f"{len(v.rows) - len(v.failures)}/{len(v.rows)} rows ok in {v.runtime_s:.0f} s")
+        print(
+            f"FAIL {r.name}: measured {r.measured}, expected {r.expected}, "
+            f"rel. error {r.rel_error} (tolerance {r.tolerance}) {r.note}"
+        )
+    print(
+        f"validation ({v.mode}) {'passed' if v.passed else 'FAILED'}: "
+        f"{len(v.rows) - len(v.failures)}/{len(v.rows)} rows ok in {v.runtime_s:.0f} s"
+    )
     print(f"report: {index}")
     return 0 if v.passed else 1
 
 
-def _cmd_sweep(args) -> int:
+def _cmd_sweep(args: argparse.Namespace) -> int:
     import time
 
-    from . import sweep
-    from .config import REPO_ROOT
-    from .pipeline import prepare_run_dir
+    from .case.case import REPO_ROOT
+    from .checks import study, sweep
+    from .run.pipeline import prepare_run_dir
 
     case = _case_from_args(args)
     out = args.out or REPO_ROOT / "reports" / f"sweep-{time.strftime('%Y%m%d-%H%M%S')}"
     out = prepare_run_dir(out, args.force)
-    result, index = sweep.sweep(case, args.re, out, args.quiet, args.watchdog,
-                                threshold=args.threshold or sweep.DIFFERENCE_THRESHOLD,
-                                relative_uncertainty=args.uncertainty)
+    result, index = sweep.sweep(
+        case,
+        args.re,
+        out,
+        args.quiet,
+        args.watchdog,
+        threshold=args.threshold or study.DIFFERENCE_THRESHOLD,
+        relative_uncertainty=args.uncertainty,
+    )
     print(result.table.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
     cross = "none in range" if result.crossover is None else f"Re {result.crossover:.3g}"
     lo, hi = result.crossover_range
+
     def show(v):
         return "beyond the swept range" if v is None else f"{v:.3g}"
 
@@ -260,8 +347,8 @@ def _distinct_names(a: Path, b: Path) -> tuple[str, str]:
     raise HarnessError(f"{a} and {b} are the same case")
 
 
-def _cmd_verify(args) -> int:
-    from .verify import check_module, core
+def _cmd_verify(args: argparse.Namespace) -> int:
+    from .checks.verify import check_module, core
 
     workdir = args.out or core.default_workdir(args.check, args.method)
     kwargs = {}
@@ -274,18 +361,16 @@ def _cmd_verify(args) -> int:
             kwargs["concentration"] = args.concentration
     if args.scheme is not None:
         if args.check != "advection":
-            raise HarnessError(f"--scheme applies to the advection check, not {args.check}")
+            raise UsageError(f"--scheme applies to the advection check, not {args.check}")
         kwargs["scheme"] = args.scheme
-    if args.check == "advection":
-        if args.method != "concentration":
-            raise NotYetAvailable("`verify advection` is for the concentration method")
-        if "viscosity" in kwargs:
-            raise HarnessError("--viscosity does not apply to the advection check")
-    if args.method == "mppic" and args.check in ("gravity-current", "rest"):
-        raise NotYetAvailable(f"`verify {args.check}` is for the concentration method; the "
-                              "MP-PIC checks are hele-shaw, settling and mass")
-    if args.check in ("mass", "gravity-current") and "viscosity" in kwargs:
-        raise HarnessError(f"--viscosity does not apply to the {args.check} check")
+    record = METHODS[args.method]
+    if args.check not in record.checks:
+        raise UsageError(
+            f"`verify {args.check}` is not a check of the {record.label} "
+            f"method; its checks are {', '.join(record.checks)}"
+        )
+    if args.check in ("mass", "gravity-current", "advection") and "viscosity" in kwargs:
+        raise UsageError(f"--viscosity does not apply to the {args.check} check")
     result = check_module(args.check).run(args.method, Path(workdir), **kwargs)
     print(json.dumps(result.to_json(), indent=2) if args.json else result.summary())
     return 0 if result.passed else 1
@@ -298,23 +383,30 @@ def main(argv: list[str] | None = None) -> int:
         if args.command is None:
             parser.print_help()
             return 2
-        if args.command not in SUBCOMMANDS_AVAILABLE:
-            raise NotYetAvailable(f"`harness {args.command}` is not available yet")
         if extra:
             parser.error(f"unrecognized arguments: {' '.join(extra)}")
         if args.command == "doctor":
             from . import doctor
 
             return doctor.main()
-        commands = {"run": _cmd_run, "verify": _cmd_verify, "report": _cmd_report,
-                    "compare": _cmd_compare, "validate": _cmd_validate, "sweep": _cmd_sweep}
+        commands = {
+            "run": _cmd_run,
+            "verify": _cmd_verify,
+            "report": _cmd_report,
+            "compare": _cmd_compare,
+            "validate": _cmd_validate,
+            "sweep": _cmd_sweep,
+        }
         return commands[args.command](args)
     except HarnessError as exc:
         print(f"harness: error: {exc}", file=sys.stderr)
         return exc.exit_code
     except KeyboardInterrupt:
-        print("\nharness: interrupted; the solvers were stopped, and what they wrote is kept "
-              "(rerun a case with `harness run --case-dir`)", file=sys.stderr)
+        print(
+            "\nharness: interrupted; the solvers were stopped, and what they wrote is kept "
+            "(rerun a case with `harness run --case-dir`)",
+            file=sys.stderr,
+        )
         return 130
 
 

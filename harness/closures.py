@@ -17,18 +17,18 @@ Equations (Zeng & Li 2020):
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Mapping
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
-#: Defaults shared with the C++ library (proppantClosures.C).
-DEFAULTS = {
-    "viscosityExponent": 1.82,
-    "maxViscosityRatio": 1.0e4,
-    "packingCutoffWidth": 0.05,
-    "hinderedExponent": 3.65,
-}
+from .case.parameters import PARAMETERS
+
+#: The closure constants the C++ library may also take from the registry's defaults.
+OPTIONAL = tuple(name for name, spec in PARAMETERS.items() if spec.optional)
+DEFAULTS = {name: float(PARAMETERS[name].default) for name in OPTIONAL}
 
 
 def cd_re(re: float) -> float:
@@ -44,15 +44,15 @@ class Closures:
     mu_fluid: float
     rho_particle: float
     d_particle: float
-    close_packing: float = 0.6
-    gravity: float = 9.81
+    close_packing: float = float(PARAMETERS["closePacking"].default)
+    gravity: float = float(PARAMETERS["gravity"].default)
     viscosity_exponent: float = DEFAULTS["viscosityExponent"]
     max_viscosity_ratio: float = DEFAULTS["maxViscosityRatio"]
     packing_cutoff_width: float = DEFAULTS["packingCutoffWidth"]
     hindered_exponent: float = DEFAULTS["hinderedExponent"]
 
     @classmethod
-    def from_dictionary(cls, d: Mapping) -> "Closures":
+    def from_dictionary(cls, d: Mapping[str, Any]) -> Closures:
         """From caseParameters keys (C++ names): the case dictionary or Case.parameters."""
         g = d["gravity"]
         return cls(
@@ -91,7 +91,10 @@ class Closures:
         alpha_f = 1.0 - c
         re = self.rho_fluid * abs(slip) * self.d_particle / mu
         return (
-            0.75 * cd_re(alpha_f * re) * mu * alpha_f ** (-self.hindered_exponent)
+            0.75
+            * cd_re(alpha_f * re)
+            * mu
+            * alpha_f ** (-self.hindered_exponent)
             / (self.rho_particle * self.d_particle**2)
         )
 
@@ -102,8 +105,11 @@ class Closures:
         if g_prime <= 0.0:
             return 0.0
         alpha_f = 1.0 - c
-        a = 0.75 * mu * alpha_f ** (-self.hindered_exponent) / (
-            self.rho_particle * self.d_particle**2
+        a = (
+            0.75
+            * mu
+            * alpha_f ** (-self.hindered_exponent)
+            / (self.rho_particle * self.d_particle**2)
         )
         re_over_v = alpha_f * self.rho_fluid * self.d_particle / mu
         lo, hi = 0.0, g_prime / (24.0 * a)
@@ -144,15 +150,15 @@ class Closures:
         return c * (1.0 - c) * self.settling_speed(c)
 
     # -- array versions --------------------------------------------------------------------
-    def viscosity_array(self, c) -> np.ndarray:
+    def viscosity_array(self, c: ArrayLike) -> np.ndarray:
         return np.vectorize(self.viscosity, otypes=[float])(c)
 
 
-
-def stokes_speed(rho_fluid: float, mu: float, rho_particle: float, d: float, g: float = 9.81) -> float:
+def stokes_speed(
+    rho_fluid: float, mu: float, rho_particle: float, d: float, g: float = 9.81
+) -> float:
     """Stokes terminal speed (rho_p - rho_f) g d^2 / (18 mu): a sanity bound for tests."""
     return (rho_particle - rho_fluid) * g * d * d / (18.0 * mu)
-
 
 
 def faxen_factor(d_over_w: float) -> float:
@@ -162,8 +168,9 @@ def faxen_factor(d_over_w: float) -> float:
     return 1.0 / (1.0 - 1.004 * r + 0.418 * r**3 + 0.21 * r**4 - 0.169 * r**5)
 
 
-def wall_damping_rate(mu: float, rho_particle: float, d: float, aperture: float,
-                      scale: float = 1.0) -> float:
+def wall_damping_rate(
+    mu: float, rho_particle: float, d: float, aperture: float, scale: float = 1.0
+) -> float:
     """1/tau_w [1/s] of the MP-PIC wall damping: the part of Faxen's two-wall drag above
     Stokes acts on the parcel velocity itself, (f - 1) 18 mu / (rho_p d^2). Mirrors the
     dampingRate #eval of templates/mppic/constant/kinematicCloudProperties.j2."""

@@ -4,13 +4,21 @@ from __future__ import annotations
 
 import importlib.metadata
 import subprocess
-import sys
 from dataclasses import dataclass
 
-from .openfoam import OUR_APPS, OUR_LIBS, REPO_ROOT, Toolchain
+from .toolchain import OUR_APPS, OUR_LIBS, REPO_ROOT, Toolchain
 
-PYTHON_DEPENDENCIES = ("numpy", "jinja2", "meshio", "pyvista", "pandas", "pytest", "foamlib",
-                       "matplotlib", "vtk")
+#: The runtime dependencies of pyproject.toml (the distributions, as pip names them).
+PYTHON_DEPENDENCIES = (
+    "numpy",
+    "jinja2",
+    "meshio",
+    "pyvista",
+    "pandas",
+    "foamlib",
+    "matplotlib",
+    "rich",
+)
 
 
 @dataclass
@@ -23,36 +31,26 @@ class Check:
 def _newest_source_mtime() -> float:
     newest = 0.0
     for p in (REPO_ROOT / "solvers").rglob("*"):
-        if p.is_file() and "lnInclude" not in p.parts and not any(
-            part.startswith("linux64") for part in p.parts
+        if (
+            p.is_file()
+            and "lnInclude" not in p.parts
+            and not any(part.startswith("linux64") for part in p.parts)
         ):
             newest = max(newest, p.stat().st_mtime)
     return newest
-
-
-def _render_backend() -> Check:
-    code = (
-        "import pyvista as pv; p = pv.Plotter(off_screen=True, window_size=(64, 64));"
-        "p.add_mesh(pv.Sphere()); img = p.screenshot(return_img=True);"
-        "print(type(p.render_window).__name__, img.shape)"
-    )
-    try:
-        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                             timeout=60, env=Toolchain.locate().environment)
-    except subprocess.TimeoutExpired:
-        return Check("off-screen rendering", False, "pyvista screenshot timed out")
-    if out.returncode != 0:
-        tail = (out.stderr.strip().splitlines() or ["no output"])[-1]
-        return Check("off-screen rendering", False, f"pyvista screenshot failed: {tail}")
-    return Check("off-screen rendering", True, out.stdout.strip())
 
 
 def checks() -> list[Check]:
     tc = Toolchain.locate()
     result: list[Check] = []
     etc_ok = (tc.etc_dir / "controlDict").is_file()
-    result.append(Check("OpenFOAM package", etc_ok and tc.version() != "unknown",
-                        f"openfoam {tc.version()}, etc {tc.etc_dir}"))
+    result.append(
+        Check(
+            "OpenFOAM package",
+            etc_ok and tc.version() != "unknown",
+            f"openfoam {tc.version()}, etc {tc.etc_dir}",
+        )
+    )
     try:
         out = tc.run(["blockMesh", "-help"], timeout=30)
         ok = out.returncode == 0
@@ -62,9 +60,15 @@ def checks() -> list[Check]:
     result.append(Check("OpenFOAM environment", ok, detail))
 
     stamp = tc.source_tree / ".harness-prepared"
-    result.append(Check("OpenFOAM source tree", stamp.is_file(),
-                        f"{tc.source_tree} ({stamp.read_text().strip()})" if stamp.is_file()
-                        else f"{tc.source_tree} not prepared"))
+    result.append(
+        Check(
+            "OpenFOAM source tree",
+            stamp.is_file(),
+            f"{tc.source_tree} ({stamp.read_text().strip()})"
+            if stamp.is_file()
+            else f"{tc.source_tree} not prepared",
+        )
+    )
 
     # scripts/build-solvers.sh writes this stamp after each successful build (wmake does
     # not relink an application when only the library changed, so binaries' own times
@@ -76,12 +80,22 @@ def checks() -> list[Check]:
         if not path.is_file():
             result.append(Check(f"solver {name}", False, f"{path} not built"))
         else:
-            result.append(Check(f"solver {name}", not stale,
-                                "stale: solvers/ changed since the build" if stale else str(path)))
+            result.append(
+                Check(
+                    f"solver {name}",
+                    not stale,
+                    "stale: solvers/ changed since the build" if stale else str(path),
+                )
+            )
     for name in OUR_LIBS:
         path = tc.lib_dir / name
-        result.append(Check(f"library {name}", path.is_file(),
-                            str(path) if path.is_file() else f"{path} not built"))
+        result.append(
+            Check(
+                f"library {name}",
+                path.is_file(),
+                str(path) if path.is_file() else f"{path} not built",
+            )
+        )
 
     for dist in PYTHON_DEPENDENCIES:
         try:
@@ -89,7 +103,6 @@ def checks() -> list[Check]:
         except importlib.metadata.PackageNotFoundError:
             result.append(Check(f"python {dist}", False, "not installed"))
 
-    result.append(_render_backend())
     return result
 
 

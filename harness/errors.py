@@ -1,4 +1,4 @@
-"""The one exception type the CLI turns into a clear message and a non-zero exit."""
+"""The exception types the CLI turns into a clear message and a non-zero exit."""
 
 
 class HarnessError(Exception):
@@ -7,7 +7,7 @@ class HarnessError(Exception):
     exit_code = 1
 
 
-class NotYetAvailable(HarnessError):
-    """A subcommand whose issue has not landed yet."""
+class UsageError(HarnessError):
+    """Flags that do not go together (exit code 2, as argparse's own usage errors)."""
 
     exit_code = 2

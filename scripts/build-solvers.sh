@@ -1,18 +1,24 @@
 #!/usr/bin/env bash
 # Build everything under solvers/ with wmake against Debian's OpenFOAM libraries in /usr/lib.
-# Skips the build when no file under solvers/ changed since the last successful build.
+# Skips the build when no file under solvers/ changed since the last successful build, nor the
+# parameter registry the solvers' generated header comes from.
+# SPDX-License-Identifier: GPL-3.0-or-later
 set -euo pipefail
 
 repo=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$repo/build}
+mkdir -p "$build"
+build=$(cd "$build" && pwd)  # Allwmake changes directory: every path must be absolute
 src="$build/openfoam-src"
 out="$build/platforms"
 stamp="$out/.solvers-hash"
 
-hash=$( (cd "$repo/solvers" && find . -type f ! -path '*/lnInclude/*' ! -path '*/Make/linux64*' \
-          -print0 | sort -z | xargs -0 sha1sum; cat "$src/.harness-prepared") | sha1sum | cut -d' ' -f1)
+hash=$( (cd "$repo" && find solvers -type f ! -path '*/lnInclude/*' ! -path '*/Make/linux64*' \
+          -print0 | sort -z | xargs -0 sha1sum; \
+          sha1sum harness/case/parameters.py harness/case/codegen.py; \
+          cat "$src/.harness-prepared") | sha1sum | cut -d' ' -f1)
 if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$hash" ] \
-   && [ -x "$out/bin/proppantClosureTable" ]; then
+   && [ -x "$out/bin/fracturePICFoam" ] && [ -f "$out/lib/libproppantParcels.so" ]; then
   exit 0
 fi
 

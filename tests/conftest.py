@@ -1,6 +1,6 @@
 import pytest
 
-from harness.openfoam import Toolchain
+from harness.toolchain import Toolchain
 
 
 @pytest.fixture(scope="session")

@@ -12,8 +12,12 @@ BENCHMARKS = Path(__file__).resolve().parents[1] / "benchmarks"
 
 
 def run_json(script: str, *args: str) -> dict:
-    out = subprocess.run([sys.executable, str(BENCHMARKS / script), *args, "--json"],
-                         capture_output=True, text=True, timeout=600)
+    out = subprocess.run(
+        [sys.executable, str(BENCHMARKS / script), *args, "--json"],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert out.returncode == 0, out.stderr[-3000:]
     return json.loads(out.stdout)
 
@@ -22,7 +26,11 @@ def test_concentration_benchmark_reports_a_ratio():
     # 400 steps: short runs of the stock solver drown in its start-up jitter.
     r = run_json("concentration_cost.py", "--end-time", "2", "--repeat", "1")
     assert r["steps"] == 400
-    assert r["ratio"] > 0 and r["target_ratio"] == 3.0
+    # The ratio is the two fastest per-step costs, each from its own time loop's profiler.
+    ours, stock = r["concentrationTransportFoam_s_per_step"], r["scalarTransportFoam_s_per_step"]
+    assert 0 < stock < ours, "our step does more (pressure, settling) than stock transport"
+    assert r["ratio"] == pytest.approx(ours / stock, rel=1e-12)
+    assert r["repeats"] == 1 and r["ratio_per_run"] == pytest.approx([r["ratio"]], rel=1e-12)
     # The stages of our solver's step account for its time loop (the rest is the write
     # and the log).
     stages = r["concentrationTransportFoam_stage_s_per_step"]
@@ -34,7 +42,8 @@ def test_mppic_benchmark_reports_ratio_parcels_and_sensitivity():
     r = run_json("mppic_cost.py", "--end-time", "0.5", "--cells", "20", "5")
     assert r["fracturePICFoam"]["status"] == "ok" and r["MPPICFoam"]["status"] == "ok"
     assert r["ratio"] > 0
-    assert r["injected_match"] is True
+    # Both solvers injected the same parcels (the benchmark compares like with like).
+    assert r["injected_relative_difference"] <= 0.01
     assert set(r["sensitivity_parcelsPerCell"]) == {"parcelsPerCell 10", "parcelsPerCell 20"}
     assert all(v["status"] == "ok" for v in r["sensitivity_parcelsPerCell"].values())
     assert all(v["mean_per_occupied_cell"] > 0 for v in r["parcels_per_occupied_cell"].values())

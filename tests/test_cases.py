@@ -1,17 +1,16 @@
 """Case parameters, rendering and the OpenFOAM-native workflow (edit, rerun)."""
 
-import re
 import subprocess
-from pathlib import Path
 
 import pytest
 from foamlib import FoamFile
 
-from harness.config import PARAMETERS, load_case, paper_case
+from harness.case.case import load_case, paper_case
+from harness.case.parameters import PARAMETERS
+from harness.case.render import render_case
 from harness.errors import HarnessError
-from harness.fields import read_balance
-from harness.render import render_case
-from harness.runner import run_case
+from harness.results.fields import read_balance
+from harness.run.runner import run_case
 
 
 @pytest.mark.parametrize("re, mu", [(10, 0.1), (100, 0.01), (1000, 0.001)])
@@ -29,16 +28,19 @@ def test_paper_case_files(name):
 
 
 def test_unknown_parameter_lists_the_allowed_names():
-    with pytest.raises(HarnessError, match="unknown parameter 'viscosity'.*muFluid"):
+    with pytest.raises(HarnessError, match=r"unknown parameter 'viscosity'.*muFluid"):
         paper_case(100).set("viscosity", 0.01)
 
 
-@pytest.mark.parametrize("name, value, pattern", [
-    ("muFluid", -1.0, r"'muFluid' = -1.0 is outside the allowed range \[1e-06, 1000\] Pa s"),
-    ("cellsX", 0, r"'cellsX' = 0 is outside the allowed range"),
-    ("inletConcentration", 0.65, r"'inletConcentration' = 0.65 must be below closePacking"),
-    ("convectionScheme", "linear", r"allowed: one of upwind, vanLeer"),
-])
+@pytest.mark.parametrize(
+    "name, value, pattern",
+    [
+        ("muFluid", -1.0, r"'muFluid' = -1.0 is outside the allowed range \[1e-06, 1000\] Pa s"),
+        ("cellsX", 0, r"'cellsX' = 0 is outside the allowed range"),
+        ("inletConcentration", 0.65, r"'inletConcentration' = 0.65 must be below closePacking"),
+        ("convectionScheme", "linear", r"allowed: one of upwind, vanLeer"),
+    ],
+)
 def test_out_of_range_values_name_the_field_and_range(name, value, pattern):
     case = paper_case(100)
     case.set(name, value)
@@ -47,7 +49,7 @@ def test_out_of_range_values_name_the_field_and_range(name, value, pattern):
 
 
 def test_bad_types_are_rejected():
-    with pytest.raises(HarnessError, match="'cellsX' = '2.5' is not a valid int"):
+    with pytest.raises(HarnessError, match=r"'cellsX' = '2\.5' is not a valid int"):
         paper_case(100).set("cellsX", "2.5")
     with pytest.raises(HarnessError, match="'settling'"):
         paper_case(100).set("settling", "maybe")
@@ -65,9 +67,19 @@ def test_every_parameter_reaches_the_case_dictionary(tmp_path):
 
 def test_case_tree_is_idiomatic(tmp_path):
     case_dir = render_case(paper_case(100), "concentration", tmp_path / "c")
-    for rel in ("0.orig/C", "0.orig/p_rgh", "0.orig/Us", "constant/caseParameters",
-                "system/blockMeshDict", "system/controlDict", "system/fvSchemes",
-                "system/fvSolution", "Allrun", "Allclean", "case.foam"):
+    for rel in (
+        "0.orig/C",
+        "0.orig/p_rgh",
+        "0.orig/Us",
+        "constant/caseParameters",
+        "system/blockMeshDict",
+        "system/controlDict",
+        "system/fvSchemes",
+        "system/fvSolution",
+        "Allrun",
+        "Allclean",
+        "case.foam",
+    ):
         assert (case_dir / rel).exists(), rel
     for rel in ("system/blockMeshDict", "system/controlDict", "0.orig/C"):
         text = (case_dir / rel).read_text()
@@ -88,23 +100,30 @@ def test_a_user_edit_of_the_dictionary_is_what_reruns(tmp_path):
     case.set("cellsY", 5)
     case_dir = render_case(case, "concentration", tmp_path / "c")
     assert run_case(case_dir).ok
-    first_in = read_balance(case_dir)[-1][2]
+    first_in = read_balance(case_dir)["cumulativeIn"].iloc[-1]
     # An OpenFOAM user halves the inlet concentration and reruns with plain Allrun.
     subprocess.run(["./Allclean"], cwd=case_dir, check=True)
     FoamFile(case_dir / "constant" / "caseParameters")["inletConcentration"] = 0.1
     assert run_case(case_dir).ok
-    assert read_balance(case_dir)[-1][2] == pytest.approx(first_in / 2, rel=1e-9)
+    assert read_balance(case_dir)["cumulativeIn"].iloc[-1] == pytest.approx(first_in / 2, rel=1e-9)
 
 
 @pytest.mark.parametrize("method", ["concentration", "mppic"])
-@pytest.mark.parametrize("entry, value, message", [
-    ("inletConcentration", 0.9,
-     "Parameter 'inletConcentration' = 0.9 is outside the allowed range [0, 0.6]"),
-    ("deltaT", 0, "Parameter 'deltaT' = 0 is outside the allowed range [1e-08, 10]"),
-    ("leakOffRate", -1, "Parameter 'leakOffRate' = -1 is outside the allowed range [0, 1000]"),
-])
+@pytest.mark.parametrize(
+    "entry, value, message",
+    [
+        (
+            "inletConcentration",
+            0.65,
+            "Parameter 'inletConcentration' = 0.65 must be below closePacking = 0.6",
+        ),
+        ("deltaT", 0, "Parameter 'deltaT' = 0 is outside the allowed range [1e-08, 10]"),
+        ("leakOffRate", -1, "Parameter 'leakOffRate' = -1 is outside the allowed range [0, 1000]"),
+    ],
+)
 def test_a_hand_edited_value_out_of_range_stops_the_solver_clearly(
-        tmp_path, method, entry, value, message):
+    tmp_path, method, entry, value, message
+):
     # The harness checks its own parameters; these checks are the solvers' own, for a user
     # who edits caseParameters and reruns ./Allrun (deltaT 0 used to loop at t = 0 forever,
     # a concentration above packing used to run).
@@ -130,27 +149,18 @@ def test_a_volume_fraction_above_packing_in_0_stops_the_solver(tmp_path):
     set_fields = case_dir / "system" / "setFieldsDict"
     text = set_fields.read_text()
     assert "regions\n(\n);" in text
-    set_fields.write_text(text.replace("regions\n(\n);", """regions
+    set_fields.write_text(
+        text.replace(
+            "regions\n(\n);",
+            """regions
 (
     boxToCell { box (0 0 -1) (0.2 0.1 1); fieldValues ( volScalarFieldValue C 0.7 ); }
-);"""))
+);""",
+        )
+    )
     result = run_case(case_dir, watchdog=60)
     assert result.status == "failed", result
-    assert ("Field C at time 0, cells: values in [0, 0.7] are outside the allowed range "
-            "[0, 0.6] (closePacking)") in (case_dir / "log.concentrationTransportFoam").read_text()
-
-
-def test_the_solvers_check_the_ranges_of_the_harness():
-    # solvers/proppantModels/caseChecks keeps its own copy of the ranges (C++ cannot read
-    # config.py); this keeps the two copies the same.
-    source = (Path(__file__).resolve().parents[1] / "solvers" / "proppantModels" / "caseChecks"
-              / "caseParameterChecks.C").read_text()
-    entries = re.findall(r'\{"(\w+)", ([^,{}]+), ([^,{}]+)\}', source)
-    assert len(entries) >= 15
-    for name, low, high in entries:
-        spec = PARAMETERS[name]
-        assert float(low) == spec.low, name
-        if high.strip() == "Ccp":  # tied to closePacking, as config.py checks too
-            assert spec.high >= PARAMETERS["closePacking"].high, name
-        else:
-            assert float(high) == spec.high, name
+    assert (
+        "Field C at time 0, cells: values in [0, 0.7] are outside the allowed range "
+        "[0, 0.6] (closePacking)"
+    ) in (case_dir / "log.concentrationTransportFoam").read_text()

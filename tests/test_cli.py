@@ -3,18 +3,31 @@ import sys
 
 import pytest
 
-from harness.cli import SUBCOMMANDS, SUBCOMMANDS_AVAILABLE, main
+from harness.cli import main
 
 
 def test_help_lists_the_subcommands():
-    out = subprocess.run([sys.executable, "-m", "harness", "--help"], capture_output=True,
-                         text=True, check=True).stdout
+    out = subprocess.run(
+        [sys.executable, "-m", "harness", "--help"], capture_output=True, text=True, check=True
+    ).stdout
     for name in ("run", "verify", "report", "validate", "sweep", "doctor"):
         assert name in out
 
 
-def test_every_subcommand_is_available():
-    assert SUBCOMMANDS_AVAILABLE == set(SUBCOMMANDS)
+@pytest.mark.parametrize(
+    "command", ["run", "verify", "report", "compare", "validate", "sweep", "doctor"]
+)
+def test_every_subcommand_has_its_help(command):
+    out = run_cli(command, "--help")
+    assert out.returncode == 0, out.stderr
+    assert f"usage: harness {command}" in out.stdout
+
+
+def test_a_check_the_method_does_not_have_is_a_usage_error():
+    out = run_cli("verify", "rest", "--method", "mppic")
+    assert out.returncode == 2
+    assert "not a check of the MP-PIC method" in out.stderr and "hele-shaw" in out.stderr
+    assert "Traceback" not in out.stderr
 
 
 def test_bad_reynolds_list_is_refused_clearly():
@@ -30,19 +43,41 @@ def test_doctor_passes_on_a_set_up_machine(capsys):
 
 
 def run_cli(*args):
-    return subprocess.run([sys.executable, "-m", "harness", *args], capture_output=True,
-                          text=True)
+    return subprocess.run([sys.executable, "-m", "harness", *args], capture_output=True, text=True)
 
 
 def test_run_concentration_end_to_end(tmp_path):
-    out = run_cli("run", "--re", "100", "--method", "concentration", "--end-time", "0.1",
-                  "--cells", "20", "5", "--out", str(tmp_path / "run"), "--quiet")
+    out = run_cli(
+        "run",
+        "--re",
+        "100",
+        "--method",
+        "concentration",
+        "--end-time",
+        "0.1",
+        "--cells",
+        "20",
+        "5",
+        "--out",
+        str(tmp_path / "run"),
+        "--quiet",
+    )
     assert out.returncode == 0, out.stderr
     assert "concentration: ok" in out.stdout
     assert (tmp_path / "run" / "concentration" / "0.1" / "C").is_file()
     # Never overwrites without --force.
-    again = run_cli("run", "--re", "100", "--method", "concentration", "--end-time", "0.1",
-                    "--out", str(tmp_path / "run"), "--quiet")
+    again = run_cli(
+        "run",
+        "--re",
+        "100",
+        "--method",
+        "concentration",
+        "--end-time",
+        "0.1",
+        "--out",
+        str(tmp_path / "run"),
+        "--quiet",
+    )
     assert again.returncode == 1 and "--force" in again.stderr
 
 
@@ -55,11 +90,14 @@ def test_run_rejects_bad_parameters_clearly(tmp_path):
     assert not (tmp_path / "x").exists()
 
 
-@pytest.mark.parametrize("value, message", [
-    ("abc", "argument --re: expected a number > 0, got 'abc'"),
-    ("-5", "argument --re: must be a finite number > 0, got -5"),
-    ("inf", "argument --re: must be a finite number > 0, got inf"),
-])
+@pytest.mark.parametrize(
+    "value, message",
+    [
+        ("abc", "argument --re: expected a number > 0, got 'abc'"),
+        ("-5", "argument --re: must be a finite number > 0, got -5"),
+        ("inf", "argument --re: must be a finite number > 0, got inf"),
+    ],
+)
 def test_bad_flag_values_name_the_flag_and_the_range(tmp_path, value, message):
     out = run_cli("run", "--re", value, "--out", str(tmp_path / "x"))
     assert out.returncode == 2 and message in out.stderr

@@ -6,8 +6,14 @@ import pytest
 
 from harness.closures import Closures, cd_re, stokes_speed
 
-PAPER = dict(rho_fluid=1000.0, mu_fluid=1e-3, rho_particle=2500.0, d_particle=6e-4,
-             close_packing=0.6, gravity=9.81)
+PAPER = dict(
+    rho_fluid=1000.0,
+    mu_fluid=1e-3,
+    rho_particle=2500.0,
+    d_particle=6e-4,
+    close_packing=0.6,
+    gravity=9.81,
+)
 CONCENTRATIONS = [0.0, 0.01, 0.1, 0.2, 0.3, 0.45, 0.55, 0.56, 0.575, 0.59, 0.599, 0.6]
 VISCOSITIES = [1e-4, 1e-3, 3e-3, 1e-2, 3e-2, 1e-1, 1.0]
 
@@ -19,12 +25,20 @@ def cxx_table(toolchain, tmp_path, slip=0.01):
         "rhoFluid 1000; muFluid 0.001; rhoParticle 2500; dParticle 6e-4;\n"
         "closePacking 0.6; gravity (0 -9.81 0);\n"
     )
-    out = toolchain.run([
-        str(toolchain.solver("proppantClosureTable")), "-dict", str(params),
-        "-concentrations", "(" + " ".join(map(repr, CONCENTRATIONS)) + ")",
-        "-viscosities", "(" + " ".join(map(repr, VISCOSITIES)) + ")",
-        "-slip", repr(slip),
-    ], timeout=60)
+    out = toolchain.run(
+        [
+            str(toolchain.solver("proppantClosureTable")),
+            "-dict",
+            str(params),
+            "-concentrations",
+            "(" + " ".join(map(repr, CONCENTRATIONS)) + ")",
+            "-viscosities",
+            "(" + " ".join(map(repr, VISCOSITIES)) + ")",
+            "-slip",
+            repr(slip),
+        ],
+        timeout=60,
+    )
     assert out.returncode == 0, out.stderr
     rows = [line.split() for line in out.stdout.splitlines() if line and not line.startswith("#")]
     return np.array(rows, dtype=float)
@@ -35,16 +49,22 @@ def test_cxx_and_python_agree_within_1e10(toolchain, tmp_path):
     assert table.shape == (len(CONCENTRATIONS) * len(VISCOSITIES), 9)
     py = Closures(**PAPER)
     for c, mu, visc, drag, slip, cut, settle, kynch, _ in table:
-        expected = [py.viscosity(c), py.drag(0.01, c, mu), py.hindered_slip(c, mu),
-                    py.packing_cutoff(c), py.settling_speed(c), py.kynch_flux(c)]
+        expected = [
+            py.viscosity(c),
+            py.drag(0.01, c, mu),
+            py.hindered_slip(c, mu),
+            py.packing_cutoff(c),
+            py.settling_speed(c),
+            py.kynch_flux(c),
+        ]
         got = [visc, drag, slip, cut, settle, kynch]
-        np.testing.assert_allclose(got, expected, rtol=1e-10, atol=1e-300,
-                                   err_msg=f"C={c} mu={mu}")
+        np.testing.assert_allclose(got, expected, rtol=1e-10, atol=1e-300, err_msg=f"C={c} mu={mu}")
 
 
 @pytest.mark.parametrize("mu, expected_mm_s", [(1e-3, 54.2), (1e-2, 11.8), (1e-1, 1.30)])
 def test_hindered_speed_at_20_percent_matches_hand_checked(mu, expected_mm_s):
-    # NOTES.md: Wen-Yu with Cd at alpha_f Re gives 54.2, 11.8, 1.30 mm/s at C = 0.2.
+    # Wen-Yu with Cd at alpha_f Re, solved by hand (README, Closures): 54.2, 11.8, 1.30 mm/s
+    # at C = 0.2 (the paper: 53.2, 11.8, 1.28).
     v = Closures(**PAPER).hindered_slip(0.2, mu) * 1e3
     assert v == pytest.approx(expected_mm_s, abs=0.05)
 

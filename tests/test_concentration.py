@@ -8,9 +8,9 @@ import sys
 import numpy as np
 import pytest
 
+from harness.checks.verify import gravity_current, hele_shaw, mass, rest, settling
 from harness.closures import Closures
-from harness.fields import read_balance, read_field, read_grid, time_names
-from harness.verify import gravity_current, hele_shaw, mass, rest, settling
+from harness.results.fields import read_balance, read_field, read_grid, time_names
 
 METHOD = "concentration"
 
@@ -37,7 +37,8 @@ def test_settling_speed_in_a_closed_box(tmp_path, mu):
 def test_settling_at_another_diameter_and_concentration(tmp_path):
     r = settling.run(METHOD, tmp_path, viscosity=1e-2, diameter=3e-4, concentration=0.1)
     assert r.expected == pytest.approx(
-        Closures(1000.0, 1e-2, 2500.0, 3e-4).hindered_slip(0.1), rel=1e-12)
+        Closures(1000.0, 1e-2, 2500.0, 3e-4).hindered_slip(0.1), rel=1e-12
+    )
     assert r.passed, r.summary()
 
 
@@ -76,7 +77,7 @@ def test_concentration_stays_within_zero_and_close_packing(paper_short):
         assert c.min() >= -1e-12 and c.max() <= 0.6 + 1e-9, t
     # The solver's own bookkeeping closes to round-off every step.
     balance = read_balance(case_dir)
-    assert np.max(np.abs(balance[:, 4])) < 1e-12
+    assert np.max(np.abs(balance["balanceError"])) < 1e-12
 
 
 def test_stratified_fluid_at_rest_stays_at_rest(tmp_path):
@@ -94,9 +95,23 @@ def test_rest_check_fails_when_layers_are_not_level(tmp_path):
 
 def test_verify_json_has_the_required_keys(tmp_path):
     out = subprocess.run(
-        [sys.executable, "-m", "harness", "verify", "hele-shaw", "--method", METHOD,
-         "--viscosity", "0.01", "--json", "--out", str(tmp_path)],
-        capture_output=True, text=True)
+        [
+            sys.executable,
+            "-m",
+            "harness",
+            "verify",
+            "hele-shaw",
+            "--method",
+            METHOD,
+            "--viscosity",
+            "0.01",
+            "--json",
+            "--out",
+            str(tmp_path),
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert out.returncode == 0, out.stderr
     data = json.loads(out.stdout)
     for key in ("measured", "expected", "rel_error", "tolerance", "passed"):

@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from harness.gci import SAFETY_FALLBACK, SAFETY_THREE_GRIDS, grid_convergence, observed_order
+from harness.checks.gci import SAFETY_FALLBACK, SAFETY_THREE_GRIDS, grid_convergence, observed_order
 
 
 def sequence(exact: float, c: float, p: float, h: float, r: float):

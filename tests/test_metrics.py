@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from harness import metrics
-from harness.fields import Grid
+from harness.results import metrics
+from harness.results.fields import Grid
 
 GRID = Grid(length=1.0, height=0.25, aperture=0.005, nx=100, ny=25)
 CCP = 0.6
@@ -21,7 +21,7 @@ def step_front(x_top: float, x_bottom: float) -> np.ndarray:
 
 
 def test_threshold_is_half_the_inlet_concentration():
-    assert THRESHOLD == pytest.approx(0.1)
+    assert pytest.approx(0.1) == THRESHOLD
     assert metrics.slurry_threshold(0.0, 0.3) == pytest.approx(0.15)
 
 
@@ -41,8 +41,9 @@ def test_inclined_front_gives_the_band_means():
     expected_top = np.mean(0.3 + 0.4 * top_rows / GRID.height)
     expected_bottom = np.mean(0.3 + 0.4 * bottom_rows / GRID.height)
     assert metrics.front(c, GRID, THRESHOLD, "top") == pytest.approx(expected_top, abs=GRID.dx)
-    assert metrics.front(c, GRID, THRESHOLD, "bottom") == pytest.approx(expected_bottom,
-                                                                        abs=GRID.dx)
+    assert metrics.front(c, GRID, THRESHOLD, "bottom") == pytest.approx(
+        expected_bottom, abs=GRID.dx
+    )
 
 
 def test_front_edge_cases():
@@ -58,8 +59,9 @@ def test_front_edge_cases():
 
 def triangle_bank(crest_x: float, crest_h: float, up: float, down: float) -> np.ndarray:
     """Packed cells (C = Ccp) under h(x) = crest_h - slope |x - crest_x|."""
-    h = np.where(GRID.x < crest_x, crest_h - up * (crest_x - GRID.x),
-                 crest_h - down * (GRID.x - crest_x))
+    h = np.where(
+        GRID.x < crest_x, crest_h - up * (crest_x - GRID.x), crest_h - down * (GRID.x - crest_x)
+    )
     h = np.clip(h, 0, None)
     c = np.zeros((GRID.ny, GRID.nx))
     for i in range(GRID.nx):
@@ -115,6 +117,5 @@ def test_smoothed_difference_removes_most_parcel_noise_but_keeps_real_difference
     assert d["smoothed_mean_abs_difference"] < 0.45 * d["mean_abs_difference"]
     shifted = metrics.difference(a, step_front(0.6, 0.6), CCP, THRESHOLD)
     # a front 10 columns further: the box average spreads but keeps the difference
-    assert shifted["smoothed_mean_abs_difference"] == pytest.approx(0.2 * 10 / GRID.nx,
-                                                                     rel=1e-12)
+    assert shifted["smoothed_mean_abs_difference"] == pytest.approx(0.2 * 10 / GRID.nx, rel=1e-12)
     assert np.allclose(metrics.box_average(np.full((5, 7), 0.3)), 0.3)

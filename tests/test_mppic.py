@@ -4,12 +4,12 @@ cases, the wall-damping closure, and the packing guard on the paper case."""
 import numpy as np
 import pytest
 
+from harness.case.case import paper_case
+from harness.case.render import render_case
+from harness.checks.verify import hele_shaw, mass, settling
 from harness.closures import Closures, closed_box_slip, faxen_factor, wall_damping_rate
-from harness.config import paper_case
-from harness.fields import read_balance, read_cloud, read_field, read_grid, time_names
-from harness.render import render_case
-from harness.runner import run_case
-from harness.verify import hele_shaw, mass, settling
+from harness.results.fields import read_balance, read_cloud, read_field, read_grid, time_names
+from harness.run.runner import run_case
 
 METHOD = "mppic"
 
@@ -25,8 +25,9 @@ def test_hele_shaw_pressure_drop_without_parcels(tmp_path, mu):
 def test_parcels_settle_at_the_hindered_wen_yu_slip(tmp_path, mu):
     r = settling.run(METHOD, tmp_path, viscosity=mu)
     assert r.details["buoyancy"] == "fluid"
-    assert r.expected == pytest.approx(Closures(1000.0, mu, 2500.0, 6e-4).hindered_slip(0.2),
-                                       rel=1e-12)
+    assert r.expected == pytest.approx(
+        Closures(1000.0, mu, 2500.0, 6e-4).hindered_slip(0.2), rel=1e-12
+    )
     assert r.rel_error <= 0.03, r.summary()
     assert sum(r.details["parcels_measured"]) > 1000  # parcels followed over the window
     # The slip is also near the closure in the instantaneous parcel-fluid estimate.
@@ -49,7 +50,8 @@ def test_wall_damping_slows_the_parcels_as_predicted(tmp_path):
     r = settling.run(METHOD, tmp_path, viscosity=1e-3, wall_damping=20.0)
     rate = wall_damping_rate(1e-3, 2500.0, 6e-4, 0.005, scale=20.0)
     assert r.expected == pytest.approx(
-        closed_box_slip(Closures(1000.0, 1e-3, 2500.0, 6e-4), 0.2, rate), rel=1e-9)
+        closed_box_slip(Closures(1000.0, 1e-3, 2500.0, 6e-4), 0.2, rate), rel=1e-9
+    )
     assert r.expected < 0.85 * undamped
     assert r.rel_error <= 0.03, r.summary()
 
@@ -57,8 +59,9 @@ def test_wall_damping_slows_the_parcels_as_predicted(tmp_path):
 @pytest.fixture(scope="module")
 def paper_mass(tmp_path_factory):
     """Re = 1000 for the paper's 4 s on a coarse mesh: parcels reach the outlet."""
-    return mass.run(METHOD, tmp_path_factory.mktemp("mass"), reynolds=1000.0,
-                    end_time=4.0, cells=(50, 13))
+    return mass.run(
+        METHOD, tmp_path_factory.mktemp("mass"), reynolds=1000.0, end_time=4.0, cells=(50, 13)
+    )
 
 
 def test_mass_balance_and_walls(paper_mass):
@@ -79,10 +82,12 @@ def test_parcel_basis_follows_parcels_per_cell(paper_mass):
     expected = 0.2 * grid.dx * grid.dy * grid.aperture / (v_p * 10)
     assert np.allclose(cloud.n_particle, expected, rtol=1e-5)
     # injection: U H w / V_cell * 10 parcels per second
-    t, _, _, n_parcels, _ = read_balance(case_dir)[-1]
+    last = read_balance(case_dir).iloc[-1]
+    t, n_parcels = last["time"], last["nParcels"]
     escaped = paper_mass.details["mass_escaped"] / (expected * v_p * 2500.0)
-    assert n_parcels + escaped == pytest.approx(0.2 * 0.25 * 0.005 / (grid.dx * grid.dy * 0.005) * 10 * t,
-                                                rel=5e-3)
+    assert n_parcels + escaped == pytest.approx(
+        0.2 * 0.25 * 0.005 / (grid.dx * grid.dy * 0.005) * 10 * t, rel=5e-3
+    )
 
 
 def test_packing_guard_keeps_cells_near_close_packing(paper_mass):
@@ -92,7 +97,7 @@ def test_packing_guard_keeps_cells_near_close_packing(paper_mass):
     # seconds and peaked at 1.48 (100x25, Re 1000). The packing projection (parcels of a
     # cell past close packing + 0.02 moved into free neighbours, upwards first) keeps
     # every cell within one parcel of close packing.
-    max_fraction = read_balance(paper_mass.case_dir)[:, 4]
+    max_fraction = read_balance(paper_mass.case_dir)["maxParticleFraction"].to_numpy()
     assert max_fraction.max() > 0.55  # a bank did form
     assert np.median(max_fraction[max_fraction > 0.5]) < 0.65
     assert max_fraction.max() < 0.7
@@ -102,8 +107,7 @@ def test_cached_dual_averaging_equals_openfoams_dual(tmp_path):
     # cachedDual (the template's default) only caches the point volumes that dual
     # recomputes for every average: the same arithmetic, so the same fields and parcels.
     case = paper_case(1000)
-    for name, value in (("endTime", 0.5), ("writeInterval", 0.5), ("cellsX", 20),
-                        ("cellsY", 5)):
+    for name, value in (("endTime", 0.5), ("writeInterval", 0.5), ("cellsX", 20), ("cellsY", 5)):
         case.set(name, value)
     runs = {}
     for method in ("cachedDual", "dual"):

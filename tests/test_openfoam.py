@@ -1,7 +1,7 @@
 import pytest
 
 from harness.errors import HarnessError
-from harness.openfoam import Toolchain
+from harness.toolchain import Toolchain
 
 
 def test_environment_has_what_openfoam_tools_need(toolchain):

@@ -8,18 +8,22 @@ import sys
 import pandas as pd
 import pytest
 
-from harness import pipeline
-from harness.config import paper_case
-from harness.fields import time_names
-from harness.render import render_case as real_render_case
+from harness.case.case import paper_case
+from harness.case.render import render_case as real_render_case
+from harness.results.fields import time_names
+from harness.run import pipeline
 
 END_TIME = 0.2
 
 
 def small_case(re: float = 1000.0):
     case = paper_case(re)
-    for name, value in (("cellsX", 20), ("cellsY", 5), ("endTime", END_TIME),
-                        ("writeInterval", 0.1)):
+    for name, value in (
+        ("cellsX", 20),
+        ("cellsY", 5),
+        ("endTime", END_TIME),
+        ("writeInterval", 0.1),
+    ):
         case.set(name, value)
     return case
 
@@ -32,8 +36,10 @@ def finished_run(tmp_path_factory):
 
 def test_both_methods_finish_into_one_folder_with_their_logs(finished_run):
     assert finished_run.ok, "\n".join(finished_run.lines())
-    for method, solver in (("concentration", "concentrationTransportFoam"),
-                           ("mppic", "fracturePICFoam")):
+    for method, solver in (
+        ("concentration", "concentrationTransportFoam"),
+        ("mppic", "fracturePICFoam"),
+    ):
         case_dir = finished_run.run_dir / method
         assert (case_dir / f"log.{solver}").is_file()
         assert (case_dir / "log.blockMesh").is_file()
@@ -66,8 +72,11 @@ def test_report_is_built_and_can_be_rebuilt_without_rerunning(finished_run):
     assert "MP-PIC" in html and "concentration" in html
     assert (finished_run.run_dir / "report.md").is_file()
     finished_run.report.unlink()
-    out = subprocess.run([sys.executable, "-m", "harness", "report", str(finished_run.run_dir)],
-                         capture_output=True, text=True)
+    out = subprocess.run(
+        [sys.executable, "-m", "harness", "report", str(finished_run.run_dir)],
+        capture_output=True,
+        text=True,
+    )
     assert out.returncode == 0, out.stderr
     assert finished_run.report.is_file()
 
@@ -82,7 +91,7 @@ def test_a_failing_solver_is_reported_and_does_not_hide_the_other(tmp_path, monk
     monkeypatch.setattr(pipeline, "render_case", render_broken_mppic)
     outcome = pipeline.run(small_case(), out=tmp_path / "broken", quiet=True)
     assert not outcome.ok
-    status = {s.method: s.result for s in outcome.summaries}
+    status = {s.method.key: s.result for s in outcome.summaries}
     assert status["concentration"].ok
     assert status["mppic"].status == "failed"
     assert "fracturePICFoam failed" in status["mppic"].message
@@ -102,11 +111,15 @@ def test_case_dir_reruns_the_case_as_edited(finished_run, tmp_path):
     case_dir = tmp_path / "edited"
     shutil.copytree(finished_run.run_dir / "concentration", case_dir)
     params = case_dir / "constant" / "caseParameters"
-    params.write_text(params.read_text().replace(f"endTime             {END_TIME};",
-                                                 "endTime             0.3;"))
+    params.write_text(
+        params.read_text().replace(f"endTime             {END_TIME};", "endTime             0.3;")
+    )
     assert "endTime             0.3;" in params.read_text()
-    out = subprocess.run([sys.executable, "-m", "harness", "run", "--case-dir", str(case_dir),
-                          "--quiet"], capture_output=True, text=True)
+    out = subprocess.run(
+        [sys.executable, "-m", "harness", "run", "--case-dir", str(case_dir), "--quiet"],
+        capture_output=True,
+        text=True,
+    )
     assert out.returncode == 0, out.stdout + out.stderr
     assert time_names(case_dir)[-1] == "0.3"
     assert (case_dir / "index.html").is_file()
@@ -117,31 +130,58 @@ def test_case_dir_reruns_the_case_as_edited(finished_run, tmp_path):
 def test_compare_reports_two_finished_cases(finished_run, tmp_path):
     a = finished_run.run_dir / "concentration"
     b = finished_run.run_dir / "mppic"
-    out = subprocess.run([sys.executable, "-m", "harness", "compare", str(a), str(b),
-                          "--labels", "Euler", "Lagrange", "--out", str(tmp_path / "cmp")],
-                         capture_output=True, text=True)
+    out = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "harness",
+            "compare",
+            str(a),
+            str(b),
+            "--labels",
+            "Euler",
+            "Lagrange",
+            "--out",
+            str(tmp_path / "cmp"),
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert out.returncode == 0, out.stderr
     table = pd.read_csv(tmp_path / "cmp" / "results" / "metrics.csv")
     assert set(table.label) == {"Euler", "Lagrange"}
     assert (tmp_path / "cmp" / "index.html").is_file()
 
 
-def test_progress_redraws_one_line_per_solver_on_a_terminal():
+def _progress_output(tty: bool) -> str:
     import io
 
-    from harness.runner import Progress
+    from harness.run.progress import ProgressDisplay
+    from harness.run.runner import Progress
 
-    class Terminal(io.StringIO):
+    class Stream(io.StringIO):
         def isatty(self):
-            return True
+            return tty
 
-    out = Terminal()
-    printer = pipeline.ProgressPrinter(out)
-    printer(Progress("concentrationTransportFoam", 1.0, 4.0, 2.0))
-    printer(Progress("fracturePICFoam", 2.0, 4.0, 10.0))
-    printer(Progress("concentrationTransportFoam", 4.0, 4.0, 3.0))
-    text = out.getvalue()
-    # the third update moves up two lines and redraws both bars
-    assert text.count("\x1b[2F") == 1 and text.count("\x1b[1F") == 1
-    last = text.rsplit("\x1b[2F", 1)[1]
-    assert "100.0%" in last and "50.0%" in last and "remaining 10 s" in last
+    out = Stream()
+    with ProgressDisplay(out) as display:
+        for t in (0.5, 1.0, 2.5, 4.0):
+            display(Progress("run/concentration", "concentrationTransportFoam", t, 4.0, t))
+        display(Progress("run/mppic", "fracturePICFoam", 2.0, 4.0, 10.0))
+    return out.getvalue()
+
+
+def test_progress_on_a_terminal_draws_one_bar_per_case():
+    text = _progress_output(tty=True)
+    assert "run/concentration" in text and "run/mppic" in text
+    assert "100%" in text and "50%" in text
+    assert "t = 4/4 s" in text and "t = 2/4 s" in text
+
+
+def test_progress_without_a_terminal_prints_a_line_per_tenth():
+    lines = _progress_output(tty=False).splitlines()
+    ours = [line for line in lines if line.startswith("run/concentration")]
+    # 0.5/4 (12.5 %), 1/4, 2.5/4, 4/4 fall in four different tenths: four lines, no redraws
+    assert len(ours) == 4 and "\x1b" not in "".join(lines)
+    assert "100.0%" in ours[-1] and "t = 4/4 s" in ours[-1]
+    assert any("remaining 10 s" in line for line in lines if line.startswith("run/mppic"))

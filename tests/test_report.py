@@ -11,7 +11,9 @@ import pandas as pd
 import pytest
 
 from harness.errors import HarnessError
-from harness.report import build_report, fmt, nearest_times, target_times
+from harness.report.blocks import fmt
+from harness.report.figures import nearest_times, target_times
+from harness.report.run_report import build_report
 
 NX, NY, LENGTH, HEIGHT, CP = 100, 25, 1.0, 0.25, 0.6
 TIMES = ["0", "0.5", "1", "1.5", "2", "2.5", "3", "3.5", "4"]
@@ -32,13 +34,23 @@ def metrics_rows(label: str, speed: float) -> list[dict]:
     rows = []
     for name in TIMES:
         t = float(name)
-        rows.append({"label": label, "time": t, "top_front": min(speed * t, LENGTH),
-                     "bottom_front": min(0.8 * speed * t, LENGTH), "bank_area": 0.01 * t,
-                     "bank_height_max": 0.02 * t, "bank_height_mean": 0.01 * t,
-                     "bank_upstream_slope": 0.05 if t else np.nan,
-                     "bank_downstream_slope": -0.1 if t else np.nan,
-                     "suspended_area": 0.03 * t, "inventory": 1.5e-5 * t,
-                     "injected": 1.6e-5 * t, "balance_error": 1e-4})
+        rows.append(
+            {
+                "label": label,
+                "time": t,
+                "top_front": min(speed * t, LENGTH),
+                "bottom_front": min(0.8 * speed * t, LENGTH),
+                "bank_area": 0.01 * t,
+                "bank_height_max": 0.02 * t,
+                "bank_height_mean": 0.01 * t,
+                "bank_upstream_slope": 0.05 if t else np.nan,
+                "bank_downstream_slope": -0.1 if t else np.nan,
+                "suspended_area": 0.03 * t,
+                "inventory": 1.5e-5 * t,
+                "injected": 1.6e-5 * t,
+                "balance_error": 1e-4,
+            }
+        )
     return rows
 
 
@@ -51,36 +63,60 @@ def write_results(out: Path, statuses: dict[str, str]) -> Path:
     cases = {}
     for lb in LABELS:
         failed = statuses[lb] != "ok"
-        cases[lb] = {"case_dir": str(out / lb), "method": "mppic" if lb == "MP-PIC" else "concentration",
-                     "solver": "fracturePICFoam" if lb == "MP-PIC" else "concentrationTransportFoam",
-                     "status": statuses[lb],
-                     "message": "fracturePICFoam exited with code 1 at t = 1.25 s" if failed else "",
-                     "log_tail": ["Time = 1.25", "Courant Number mean: 0.1", LOG_LAST] if failed else [],
-                     "runtime_s": 12.5 if not failed else None,
-                     "parcels": 40000 if lb == "MP-PIC" and not failed else None}
+        cases[lb] = {
+            "case_dir": str(out / lb),
+            "method": "mppic" if lb == "MP-PIC" else "concentration",
+            "solver": "fracturePICFoam" if lb == "MP-PIC" else "concentrationTransportFoam",
+            "status": statuses[lb],
+            "message": "fracturePICFoam exited with code 1 at t = 1.25 s" if failed else "",
+            "log_tail": ["Time = 1.25", "Courant Number mean: 0.1", LOG_LAST] if failed else [],
+            "runtime_s": 12.5 if not failed else None,
+            "parcels": 40000 if lb == "MP-PIC" and not failed else None,
+        }
     summary = {
-        "title": "Re 1000: concentration vs MP-PIC", "created": "2026-12-13T02:00:00",
-        "labels": LABELS, "cases": cases,
+        "title": "Re 1000: concentration vs MP-PIC",
+        "created": "2026-12-13T02:00:00",
+        "labels": LABELS,
+        "cases": cases,
         "parameters": {"muFluid": 0.001, "inletVelocity": 0.2, "endTime": 4.0},
         "grid": {"length": LENGTH, "height": HEIGHT, "nx": NX, "ny": NY, "close_packing": CP},
         "versions": {"openfoam": "v1912", "harness": "0.1.0", "python": "3.11"},
         "definitions": {"top_front": "x [m] of the downstream edge of the slurry, top rows"},
-        "paper": [{"quantity": "top front at t = 4 s", "paper": "0.5",
-                   "ours": {lb: (0.8 if lb in ok else None) for lb in LABELS}, "unit": "m"}],
+        "paper": [
+            {
+                "quantity": "top front at t = 4 s",
+                "paper": "0.5",
+                "ours": {lb: (0.8 if lb in ok else None) for lb in LABELS},
+                "unit": "m",
+            }
+        ],
     }
     (results / "summary.json").write_text(json.dumps(summary))
     pd.DataFrame([r for lb in ok for r in metrics_rows(lb, speeds[lb])]).to_csv(
-        results / "metrics.csv", index=False)
+        results / "metrics.csv", index=False
+    )
     x = (np.arange(NX) + 0.5) * LENGTH / NX
     crest = {"concentration": 0.3, "MP-PIC": 0.35}
-    pd.DataFrame([{"label": lb, "x": xi, "height": 0.08 * max(0.0, 1 - abs(xi - crest[lb]) / 0.3)}
-                  for lb in ok for xi in x]).to_csv(results / "bank_profile.csv", index=False)
+    pd.DataFrame(
+        [
+            {"label": lb, "x": xi, "height": 0.08 * max(0.0, 1 - abs(xi - crest[lb]) / 0.3)}
+            for lb in ok
+            for xi in x
+        ]
+    ).to_csv(results / "bank_profile.csv", index=False)
     if len(ok) == 2:
-        pd.DataFrame({"time": [float(t) for t in TIMES], "mean_abs_difference": 0.01,
-                      "bank_mean_abs_difference": 0.2, "suspended_mean_abs_difference": 0.05}
-                     ).to_csv(results / "difference.csv", index=False)
-    np.savez(results / "fields.npz",
-             **{f"{lb}@{t}": field(float(t), speeds[lb]) for lb in ok for t in TIMES})
+        pd.DataFrame(
+            {
+                "time": [float(t) for t in TIMES],
+                "mean_abs_difference": 0.01,
+                "bank_mean_abs_difference": 0.2,
+                "suspended_mean_abs_difference": 0.05,
+            }
+        ).to_csv(results / "difference.csv", index=False)
+    np.savez(
+        results / "fields.npz",
+        **{f"{lb}@{t}": field(float(t), speeds[lb]) for lb in ok for t in TIMES},
+    )
     return out
 
 
@@ -156,12 +192,17 @@ def test_single_method_run(tmp_path):
 
 def test_missing_summary_raises(tmp_path):
     (tmp_path / "results").mkdir()
-    with pytest.raises(HarnessError, match="summary.json"):
+    with pytest.raises(HarnessError, match=r"summary\.json"):
         build_report(tmp_path)
 
 
 def test_panel_times():
     assert nearest_times(TIMES, target_times(4.0)) == ["1", "2", "3", "4"]
     # a run that ends at 2 s: four evenly spaced written times ending at the last, never 0
-    assert nearest_times(["0", "0.5", "1", "1.5", "2"], target_times(2.0)) == ["0.5", "1", "1.5", "2"]
+    assert nearest_times(["0", "0.5", "1", "1.5", "2"], target_times(2.0)) == [
+        "0.5",
+        "1",
+        "1.5",
+        "2",
+    ]
     assert nearest_times(["0", "1"], target_times(1.0)) == ["1", "1", "1", "1"]

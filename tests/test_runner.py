@@ -3,7 +3,7 @@
 import textwrap
 from pathlib import Path
 
-from harness.runner import run_case
+from harness.run.runner import run_case
 
 CONTROL = """FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }
 application fakeSolver;
@@ -15,27 +15,33 @@ def fake_case(tmp_path, script: str):
     (tmp_path / "system").mkdir()
     (tmp_path / "system" / "controlDict").write_text(CONTROL)
     allrun = tmp_path / "Allrun"
-    allrun.write_text("#!/bin/sh\ncd \"${0%/*}\" || exit 1\n" + textwrap.dedent(script))
+    allrun.write_text('#!/bin/sh\ncd "${0%/*}" || exit 1\n' + textwrap.dedent(script))
     allrun.chmod(0o755)
     return tmp_path
 
 
 def test_a_failing_solver_is_reported_with_its_log(tmp_path):
-    case = fake_case(tmp_path, """
+    case = fake_case(
+        tmp_path,
+        """
         echo "Time = 0.1" > log.fakeSolver
         echo "--> FOAM FATAL ERROR: something broke" >> log.fakeSolver
         exit 1
-    """)
+    """,
+    )
     r = run_case(case, watchdog=30)
     assert r.status == "failed" and r.returncode == 1
     assert any("something broke" in line for line in r.log_tail)
 
 
 def test_a_hung_solver_is_killed_and_reported(tmp_path):
-    case = fake_case(tmp_path, """
+    case = fake_case(
+        tmp_path,
+        """
         echo "Time = 0.1" > log.fakeSolver
         sleep 60
-    """)
+    """,
+    )
     r = run_case(case, watchdog=1.0)
     assert r.status == "hung"
     assert r.elapsed < 20
@@ -43,9 +49,12 @@ def test_a_hung_solver_is_killed_and_reported(tmp_path):
 
 
 def test_progress_follows_the_log(tmp_path):
-    case = fake_case(tmp_path, """
+    case = fake_case(
+        tmp_path,
+        """
         for t in 0.25 0.5 0.75 1; do echo "Time = $t" >> log.fakeSolver; sleep 0.3; done
-    """)
+    """,
+    )
     seen = []
     r = run_case(case, watchdog=30, on_progress=seen.append, poll=0.05)
     assert r.ok
@@ -58,12 +67,15 @@ def test_a_cancelled_run_kills_its_solver_promptly(tmp_path):
     import threading
     import time
 
-    case = fake_case(tmp_path, """
+    case = fake_case(
+        tmp_path,
+        """
         echo "Time = 0.1" > log.fakeSolver
         sleep 60 &
         echo $! > sleeper.pid
         wait
-    """)
+    """,
+    )
     cancel = threading.Event()
     threading.Timer(1.0, cancel.set).start()
     start = time.monotonic()
@@ -85,17 +97,22 @@ def test_ctrl_c_stops_every_solver_of_a_parallel_batch(tmp_path):
     cases = []
     for name in ("a", "b"):
         (tmp_path / name).mkdir()
-        cases.append(fake_case(tmp_path / name, """
+        cases.append(
+            fake_case(
+                tmp_path / name,
+                """
             echo "Time = 0.1" > log.fakeSolver
             sleep 60 &
             echo $! > sleeper.pid
             wait
-        """))
+        """,
+            )
+        )
     script = f"""
 import os, signal, threading
 from pathlib import Path
-from harness import pipeline
-from harness.openfoam import Toolchain
+from harness.run import pipeline
+from harness.toolchain import Toolchain
 threading.Timer(1.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
 try:
     pipeline.run_all({{"a": Path({str(cases[0])!r}), "b": Path({str(cases[1])!r})}},
@@ -103,8 +120,7 @@ try:
 except KeyboardInterrupt:
     print("interrupted")
 """
-    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
-                         timeout=30)
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=30)
     assert "interrupted" in out.stdout, out.stderr
     for case in cases:
         pid = int((case / "sleeper.pid").read_text())

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from harness.similarity import (
+from harness.checks.similarity import (
     diffusivity,
     eta_at,
     lock_exchange_profile,
@@ -28,6 +28,7 @@ SLOT = dict(permeability=1e-6 / 12, drho=20.0, g=9.81, height=0.1, mu=1e-3)
 #   dF/ds = (eta F + M) / (2 F (1 - F)),  dM/ds = F.
 # The nose is singular (F = 0), so start at s0 from the series F = a s + b s^2,
 # a = eta_N/2, b = (eta_N^2 - 1)/8 (obtained by substituting the series).
+
 
 def _shoot(eta_n, s_out=(), h=1e-3, s0=1e-4):
     """F(0) for trial nose eta_n (F values at s_out too). F(0) > 1/2 means eta_n too big."""
@@ -95,6 +96,7 @@ def test_profile_satisfies_the_ode_across_the_whole_range():
 
 # --- independent solver 2: explicit finite volumes on the PDE --------------------------
 
+
 def _finite_volume(ncell=400, half_width=1.5, times=(0.25, 1.0), cfl=0.9):
     """df/dt = (f(1-f) f_x)_x, D = 1, from the step f = 1 (x < 0), 0 (x > 0), no-flux walls.
 
@@ -135,8 +137,8 @@ def test_pde_solution_matches_similarity_profile(pde):
     for t, f in snaps.items():
         exact = similarity_f(x / math.sqrt(t))
         # Tolerance: the scheme smears the degenerate fronts over about a cell, an error
-        # of at most ~|F'| dx/2 = dx/4 (1.9e-3 here); measured 6e-4 (t = 0.25), 4e-4 (t = 1). A nose off by 1 %
-        # would show as 5e-3 near the fronts.
+        # of at most ~|F'| dx/2 = dx/4 (1.9e-3 here); measured 6e-4 (t = 0.25), 4e-4
+        # (t = 1). A nose off by 1 % would show as 5e-3 near the fronts.
         assert np.max(np.abs(f - exact)) < dx / 4, t
 
 
@@ -154,6 +156,7 @@ def test_pde_front_positions_match_eta_at(pde):
 
 
 # --- properties of the module ---------------------------------------------------------
+
 
 @pytest.mark.parametrize("n", [2001, 2000])
 def test_symmetry(n):
@@ -184,6 +187,7 @@ def test_mass_is_conserved():
     eta, f = lock_exchange_profile(2001)
     mid = len(eta) // 2
     assert eta[mid] == 0.0
+
     def trapezoid(y, x):  # np.trapezoid needs numpy >= 2; pyproject allows 1.24
         return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(x)))
 
@@ -194,7 +198,7 @@ def test_mass_is_conserved():
 
 
 def test_cached_profile_cannot_be_corrupted():
-    eta, f = lock_exchange_profile(101)
+    _eta, f = lock_exchange_profile(101)
     f[:] = 7.0
     assert lock_exchange_profile(101)[1][0] == 1.0
 
@@ -217,12 +221,17 @@ def test_nose_positions_values_and_scaling():
     # sqrt(t)
     assert np.allclose(nose_positions(4 * t, **SLOT), 2 * np.array(base), rtol=1e-12)
     # sqrt(D), through each factor of D
-    assert np.allclose(nose_positions(t, **{**SLOT, "permeability": 9 * SLOT["permeability"]}),
-                       3 * np.array(base), rtol=1e-12)
-    assert np.allclose(nose_positions(t, **{**SLOT, "drho": 4 * SLOT["drho"]}),
-                       2 * np.array(base), rtol=1e-12)
-    assert np.allclose(nose_positions(t, **{**SLOT, "mu": 4 * SLOT["mu"]}),
-                       0.5 * np.array(base), rtol=1e-12)
+    assert np.allclose(
+        nose_positions(t, **{**SLOT, "permeability": 9 * SLOT["permeability"]}),
+        3 * np.array(base),
+        rtol=1e-12,
+    )
+    assert np.allclose(
+        nose_positions(t, **{**SLOT, "drho": 4 * SLOT["drho"]}), 2 * np.array(base), rtol=1e-12
+    )
+    assert np.allclose(
+        nose_positions(t, **{**SLOT, "mu": 4 * SLOT["mu"]}), 0.5 * np.array(base), rtol=1e-12
+    )
     # array t
     ts = np.array([1.0, 4.0, 9.0])
     xh, xl = nose_positions(ts, **UNIT)

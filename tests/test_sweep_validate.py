@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from harness import sweep
+from harness.checks import sweep
 
 
 def test_crossing_interpolates_in_log_re():
@@ -23,8 +23,9 @@ def test_crossing_interpolates_in_log_re():
 
 
 def test_uncertainty_band_brackets_the_crossover():
-    table = pd.DataFrame({"reynolds": [10.0, 100.0, 1000.0],
-                          sweep.DIFFERENCE_METRIC: [0.01, 0.015, 0.03]})
+    table = pd.DataFrame(
+        {"reynolds": [10.0, 100.0, 1000.0], sweep.DIFFERENCE_METRIC: [0.01, 0.015, 0.03]}
+    )
     r = sweep.analyse_sweep(table, 0.02, relative_uncertainty=0.1, source="test")
     lo, hi = r.crossover_range
     assert lo < r.crossover < hi
@@ -35,9 +36,28 @@ def test_uncertainty_band_brackets_the_crossover():
 
 
 def test_sweep_end_to_end(tmp_path):
-    out = subprocess.run([sys.executable, "-m", "harness", "sweep", "--re", "10,1000",
-                          "--end-time", "0.5", "--cells", "40", "10", "--uncertainty", "0.1",
-                          "--quiet", "--out", str(tmp_path / "sw")], capture_output=True, text=True)
+    out = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "harness",
+            "sweep",
+            "--re",
+            "10,1000",
+            "--end-time",
+            "0.5",
+            "--cells",
+            "40",
+            "10",
+            "--uncertainty",
+            "0.1",
+            "--quiet",
+            "--out",
+            str(tmp_path / "sw"),
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert out.returncode == 0, out.stdout + out.stderr
     table = pd.read_csv(tmp_path / "sw" / "sweep.csv")
     assert list(table.reynolds) == [10.0, 1000.0]
@@ -51,14 +71,33 @@ def test_sweep_end_to_end(tmp_path):
 
 
 def test_validate_quick_passes_and_writes_its_report(tmp_path):
-    out = subprocess.run([sys.executable, "-m", "harness", "validate", "--quick", "--quiet",
-                          "--out", str(tmp_path / "val")], capture_output=True, text=True)
+    out = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "harness",
+            "validate",
+            "--quick",
+            "--quiet",
+            "--out",
+            str(tmp_path / "val"),
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert out.returncode == 0, out.stdout + out.stderr
     v = json.loads((tmp_path / "val" / "validation.json").read_text())
     assert v["passed"] and v["mode"] == "quick"
     names = [c["name"] for c in v["checks"]]
-    for check in ("hele-shaw (concentration", "hele-shaw (mppic", "settling (concentration",
-                  "settling (mppic", "mass (concentration", "mass (mppic", "rest (concentration"):
+    for check in (
+        "hele-shaw (concentration",
+        "hele-shaw (mppic",
+        "settling (concentration",
+        "settling (mppic",
+        "mass (concentration",
+        "mass (mppic",
+        "rest (concentration",
+    ):
         assert any(n.startswith(check) for n in names), check
     assert any("ordered Re 10 < Re 100 < Re 1000" in n for n in names)
     settling = [c for c in v["checks"] if c["name"].startswith("hindered settling")]
@@ -72,11 +111,12 @@ def test_validate_quick_passes_and_writes_its_report(tmp_path):
 
 
 def test_validate_exits_non_zero_when_a_check_misses(tmp_path, monkeypatch, capsys):
-    from harness import validate
+    from harness.checks import validate
     from harness.cli import main
 
-    missed = validate.Row("verification", "settling (mppic)", 0.05, 0.054, 0.074, 0.03, False,
-                          "m/s")
+    missed = validate.Row(
+        "verification", "settling (mppic)", 0.05, 0.054, 0.074, 0.03, False, "m/s"
+    )
     monkeypatch.setattr(validate, "run_checks", lambda mode, workdir: [missed])
     monkeypatch.setattr(validate, "grid_study", lambda *a, **k: [])
     monkeypatch.setattr(validate, "paper_rows", lambda *a, **k: [])

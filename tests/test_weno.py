@@ -8,12 +8,12 @@ import shutil
 import numpy as np
 import pytest
 
-from harness.config import paper_case
-from harness.fields import read_field, read_grid, time_names
-from harness.render import render_case
-from harness.runner import run_case
-from harness.verify import advection, mass, settling
-from harness.verify.core import base_case
+from harness.case.case import paper_case
+from harness.case.render import render_case
+from harness.checks.verify import advection, mass, settling
+from harness.checks.verify.core import base_case
+from harness.results.fields import read_field, read_grid, time_names
+from harness.run.runner import run_case
 
 METHOD = "concentration"
 
@@ -75,13 +75,23 @@ def test_boundary_fallback_in_an_open_channel(tmp_path, toolchain):
     outlet: the walk stops at inlet, outlet and walls (WENO3/upwind there)."""
     case = base_case("channel")
     c_in = 0.2
-    for name, value in (("length", 0.5), ("height", 0.02), ("cellsX", 50), ("cellsY", 2),
-                        ("settling", False), ("slurryViscosity", False),
-                        ("flowModel", "prescribed"), ("inletVelocity", 0.2),
-                        ("inletConcentration", c_in), ("initialConcentration", 0.0),
-                        ("deltaT", 0.01), ("endTime", 1.5), ("writeInterval", 0.25)):
+    for name, value in (
+        ("length", 0.5),
+        ("height", 0.02),
+        ("cellsX", 50),
+        ("cellsY", 2),
+        ("settling", False),
+        ("slurryViscosity", False),
+        ("flowModel", "prescribed"),
+        ("inletVelocity", 0.2),
+        ("inletConcentration", c_in),
+        ("initialConcentration", 0.0),
+        ("deltaT", 0.01),
+        ("endTime", 1.5),
+        ("writeInterval", 0.25),
+    ):
         case.set(name, value)
-    from harness.config import Region
+    from harness.case.case import Region
 
     case.regions = [Region(0.42, 0.0, 0.47, 0.02, 0.1)]
     case_dir = tmp_path / "channel"
@@ -107,8 +117,10 @@ def test_paper_case_mass_balance_with_weno5(tmp_path):
     r = mass.run(METHOD, tmp_path, reynolds=1000.0, end_time=0.5, cells=(50, 13))
     assert r.passed, r.summary()
     log = (tmp_path / METHOD / "log.concentrationTransportFoam").read_text()
-    assert ("Convection: WENO5 (Gauss WENO5), SSP-RK3, bounded-flux limiter on with global "
-            "bounds [0, 0.6]") in log
+    assert (
+        "Convection: WENO5 (Gauss WENO5), SSP-RK3, bounded-flux limiter on with global "
+        "bounds [0, 0.6]"
+    ) in log
     grid = read_grid(tmp_path / METHOD)
     c = read_field(tmp_path / METHOD, time_names(tmp_path / METHOD)[-1], "C", grid)
     assert c.min() >= -1e-12 and c.max() <= 0.6 + 1e-9
@@ -125,8 +137,13 @@ def test_non_hexahedral_cells_are_refused_by_name(tmp_path, toolchain):
     """A closed box whose top edge is collapsed to a point: the top row becomes prisms."""
     case = base_case("nonhex")
     case.closed = True
-    for name, value in (("length", 0.25), ("cellsX", 4), ("cellsY", 4), ("endTime", 0.01),
-                        ("writeInterval", 0.01)):
+    for name, value in (
+        ("length", 0.25),
+        ("cellsX", 4),
+        ("cellsY", 4),
+        ("endTime", 0.01),
+        ("writeInterval", 0.01),
+    ):
         case.set(name, value)
     case_dir = tmp_path / "nonhex"
     render_case(case, METHOD, case_dir)
@@ -138,27 +155,30 @@ def test_non_hexahedral_cells_are_refused_by_name(tmp_path, toolchain):
     mesh.write_text(text)
     result = run_case(case_dir)
     assert not result.ok
-    assert re.search(r"WENO5 needs a hexahedral mesh: cell \d+ at \(.*\) is a prism", _log(case_dir))
+    assert re.search(
+        r"WENO5 needs a hexahedral mesh: cell \d+ at \(.*\) is a prism", _log(case_dir)
+    )
 
 
 @pytest.mark.skipif(shutil.which("mpirun") is None, reason="mpirun not installed")
 def test_decomposed_runs_are_refused(tmp_path, toolchain):
     case = base_case("parallel")
-    for name, value in (("cellsX", 20), ("cellsY", 5), ("endTime", 0.02),
-                        ("writeInterval", 0.01)):
+    for name, value in (("cellsX", 20), ("cellsY", 5), ("endTime", 0.02), ("writeInterval", 0.01)):
         case.set(name, value)
     case_dir = tmp_path / "parallel"
     render_case(case, METHOD, case_dir)
     (case_dir / "system" / "decomposeParDict").write_text(
         "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
         "numberOfSubdomains 2;\nmethod simple;\n"
-        "coeffs { n (2 1 1); delta 0.001; }\nsimpleCoeffs { n (2 1 1); delta 0.001; }\n")
+        "coeffs { n (2 1 1); delta 0.001; }\nsimpleCoeffs { n (2 1 1); delta 0.001; }\n"
+    )
     shutil.copytree(case_dir / "0.orig", case_dir / "0")
     for args in (["blockMesh"], ["decomposePar", "-force"]):
         out = toolchain.run(args, cwd=case_dir)
         assert out.returncode == 0, out.stdout[-2000:]
-    out = toolchain.run(["mpirun", "-np", "2", "concentrationTransportFoam", "-parallel"],
-                        cwd=case_dir, timeout=120)
+    out = toolchain.run(
+        ["mpirun", "-np", "2", "concentrationTransportFoam", "-parallel"], cwd=case_dir, timeout=120
+    )
     text = out.stdout + out.stderr
     assert out.returncode != 0
     assert "WENO5 does not yet support decomposed runs" in text, text[-3000:]
@@ -172,8 +192,23 @@ def test_cost_benchmark_reports_ratios_and_fronts():
 
     script = Path(__file__).resolve().parents[1] / "benchmarks" / "weno_cost.py"
     # 400 steps: shorter runs drown in start-up jitter on a shared machine.
-    out = subprocess.run([sys.executable, str(script), "--cells", "20", "5", "--end-time", "2",
-                          "--repeat", "1", "--json"], capture_output=True, text=True, timeout=300)
+    out = subprocess.run(
+        [
+            sys.executable,
+            str(script),
+            "--cells",
+            "20",
+            "5",
+            "--end-time",
+            "2",
+            "--repeat",
+            "1",
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert out.returncode == 0, out.stderr[-3000:]
     r = json.loads(out.stdout)
     assert r["steps"] == 400

@@ -1,3 +1,6 @@
+// proppant-harness, concentrationTransportFoam: the concentration update.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
 // Concentration (Eq. 2): d(C w)/dt + div(C w u_p) = 0, with the particle flux
 // = C phiS (scheme div(phiS,C)) + the Godunov Kynch settling flux.
 // Explicit, sub-cycled on Courant (OpenFOAM's cell sense, 0.5 sum|phi| dt/V,
@@ -13,14 +16,14 @@
     addProfiling(CEqn, "concentrationTransport::CEqn");
     // Courant number of the slurry flux plus the fastest settling wave.
     scalarField sumPhi(fvc::surfaceSum(mag(phiS))().primitiveField());
-    if (settlingOn)
+    if (controls.settling())
     {
         sumPhi += settlingWaveSum;
     }
     const scalar CoNum =
         0.5*gMax(sumPhi/capacity)
        *runTime.deltaTValue();
-    const label nSub = max(1, label(std::ceil(CoNum/maxCourant)));
+    const label nSub = max(1, label(std::ceil(CoNum/controls.maxCourant())));
     const scalar dt = runTime.deltaTValue()/nSub;
 
     // Faces the bounded-flux limiter touched in this step.
@@ -39,17 +42,17 @@
             fvc::flux(phiS, Ck, "div(phiS,C)")
         );
         tmp<surfaceScalarField> tphiSettling;
-        if (settlingOn)
+        if (controls.settling())
         {
             tphiSettling = settling.faceFlux(Ck, gDotSf);
             phiC += tphiSettling();
         }
-        if (boundedConvection)
+        if (controls.boundedConvection())
         {
             // Each call is one forward-Euler step of size dt from Ck (every
             // SSP-RK3 stage is): limit toward upwind + the same settling flux.
             surfaceScalarField phiLow(phiS*upwindC.interpolate(Ck));
-            if (settlingOn)
+            if (controls.settling())
             {
                 phiLow += tphiSettling();
             }
@@ -107,7 +110,7 @@
 
     for (label sub = 0; sub < nSub; ++sub)
     {
-        if (!rungeKutta3)
+        if (!controls.rungeKutta3())
         {
             stage(nullptr, 0, 1, 1.0);
             continue;
@@ -133,7 +136,7 @@
     Info<< "C: min " << gMin(C.primitiveField()) << " max "
         << gMax(C.primitiveField()) << " Courant " << CoNum
         << " sub-steps " << nSub;
-    if (boundedConvection)
+    if (controls.boundedConvection())
     {
         Info<< " limited faces " << returnReduce(nLimitedFaces, sumOp<label>());
     }

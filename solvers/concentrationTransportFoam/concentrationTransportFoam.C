@@ -1,5 +1,6 @@
 /*---------------------------------------------------------------------------*\
     proppant-harness
+    SPDX-License-Identifier: GPL-3.0-or-later
 
 Application
     concentrationTransportFoam
@@ -42,6 +43,7 @@ Description
 #include "fixedFluxPressureFvPatchScalarField.H"
 #include "proppantClosures.H"
 #include "caseParameterChecks.H"
+#include "concentrationControls.H"
 #include "kynchSettlingFlux.H"
 #include "upwind.H"
 #include "boundedFluxLimiter.H"
@@ -66,7 +68,7 @@ int main(int argc, char *argv[])
         ++runTime;
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        if (!prescribedFlow)
+        if (!controls.prescribedFlow())
         {
             #include "pEqn.H"
         }

@@ -1,3 +1,6 @@
+// proppant-harness, concentrationTransportFoam: the proppant balance and its file.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
 // Proppant balance: particle volume [m3] in the domain and through the
 // boundary since the start time (a patch's net flux counts as in or out).
 scalar proppantIn = 0;

@@ -1,3 +1,6 @@
+// proppant-harness, concentrationTransportFoam: parameters, controls and fields.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
 // Parameters: everything physical comes from constant/caseParameters.
 IOdictionary caseParameters
 (
@@ -11,76 +14,12 @@ IOdictionary caseParameters
     )
 );
 
+// Every registry entry present, before anything can fail on the values.
+checkCaseParameters(caseParameters, runTime);
+
 const proppantClosures closures(caseParameters);
-checkCaseParameters(caseParameters, closures, runTime);
 const kynchSettlingFlux settling(closures);
-
-const Switch settlingOn(caseParameters.get<Switch>("settling"));
-const Switch slurryViscosityOn(caseParameters.get<Switch>("slurryViscosity"));
-const scalar leakOffRate(caseParameters.get<scalar>("leakOffRate"));
-const scalar maxCourant(caseParameters.get<scalar>("maxCourant"));
-const word timeIntegration(caseParameters.get<word>("timeIntegration"));
-if (timeIntegration != "Euler" && timeIntegration != "RK3")
-{
-    FatalIOErrorInFunction(caseParameters)
-        << "timeIntegration " << timeIntegration << " is not one of Euler, RK3"
-        << exit(FatalIOError);
-}
-// WENO5 (div(phiS,C) Gauss WENO5) needs SSP-RK3: forward Euler is unstable
-// with a fifth-order upwind-biased reconstruction.
-bool WENO5Convection = false;
-OStringStream convectionName;
-{
-    const ITstream& divC = mesh.divScheme("div(phiS,C)");
-    forAll(divC, i)
-    {
-        if (divC[i].isWord() && divC[i].wordToken() == "WENO5")
-        {
-            WENO5Convection = true;
-        }
-        convectionName << (i ? " " : "") << divC[i];
-    }
-}
-if (WENO5Convection && timeIntegration != "RK3")
-{
-    WarningInFunction
-        << "div(phiS,C) is WENO5, which needs SSP Runge-Kutta 3: "
-        << "timeIntegration " << timeIntegration << " replaced by RK3" << endl;
-}
-const bool rungeKutta3(timeIntegration == "RK3" || WENO5Convection);
-
-// Flow model: darcy (the pressure equation gives phiS every step) or
-// prescribed (phiS from the initial Us field, no pressure solve: for
-// verification of the transport alone).
-const word flowModel(caseParameters.lookupOrDefault<word>("flowModel", "darcy"));
-if (flowModel != "darcy" && flowModel != "prescribed")
-{
-    FatalIOErrorInFunction(caseParameters)
-        << "flowModel " << flowModel << " is not one of darcy, prescribed"
-        << exit(FatalIOError);
-}
-const bool prescribedFlow(flowModel == "prescribed");
-
-// Global-bounds flux limiter (boundedFluxLimiter): auto = on for WENO5.
-const word boundedConvectionMode
-(
-    caseParameters.lookupOrDefault<word>("boundedConvection", "auto")
-);
-if
-(
-    boundedConvectionMode != "auto" && boundedConvectionMode != "on"
- && boundedConvectionMode != "off"
-)
-{
-    FatalIOErrorInFunction(caseParameters)
-        << "boundedConvection " << boundedConvectionMode
-        << " is not one of auto, on, off" << exit(FatalIOError);
-}
-const bool boundedConvection
-(
-    boundedConvectionMode == "on"
- || (boundedConvectionMode == "auto" && WENO5Convection)
-);
+const concentrationControls controls(caseParameters, mesh);
 
 const dimensionedVector g
 (
@@ -92,8 +31,8 @@ Info<< "Closures: rho_f " << closures.rhoFluid() << " mu_f "
     << closures.muFluid() << " rho_p " << closures.rhoParticle()
     << " d " << closures.dParticle() << " Ccp " << closures.closePacking()
     << nl << "Kynch flux peak " << settling.Fpeak() << " m/s at C = "
-    << settling.Cpeak() << "; settling " << settlingOn
-    << ", slurry viscosity " << slurryViscosityOn << nl << endl;
+    << settling.Cpeak() << "; settling " << controls.settling()
+    << ", slurry viscosity " << controls.slurryViscosity() << nl << endl;
 
 // Thickness of the one-cell-thick mesh: the empty direction's span.
 dimensionedScalar meshThickness("meshThickness", dimLength, Zero);
@@ -150,7 +89,7 @@ volScalarField aperture
     mesh,
     dimensionedScalar
     (
-        "aperture", dimLength, caseParameters.get<scalar>("aperture")
+        "aperture", dimLength, readParameter(caseParameters, "aperture")
     )
 );
 
@@ -196,7 +135,7 @@ volScalarField mu
 (
     IOobject("muSlurry", runTime.timeName(), mesh, IOobject::NO_READ,
              IOobject::AUTO_WRITE),
-    slurryViscosityOn
+    controls.slurryViscosity()
   ? closures.viscosity(C)()
   : volScalarField
     (
@@ -224,43 +163,11 @@ surfaceScalarField phiS
 // First-order upwind face values of C: the low-order flux of the limiter.
 const upwind<scalar> upwindC(mesh, phiS);
 
-// Bounds of the limiter: convectionBounds (low high) if given; else [0, Ccp]
-// with settling (the bank packs to Ccp); without settling the maximum
-// principle of the initial data and the boundary values.
-scalar CLower = 0;
-scalar CUpper = closures.closePacking();
-if (caseParameters.found("convectionBounds"))
-{
-    const Pair<scalar> bounds(caseParameters.get<Pair<scalar>>("convectionBounds"));
-    CLower = bounds.first();
-    CUpper = bounds.second();
-}
-else if (!settlingOn)
-{
-    CLower = min(C.primitiveField());
-    CUpper = max(C.primitiveField());
-    forAll(C.boundaryField(), patchi)
-    {
-        const scalarField& Cb = C.boundaryField()[patchi];
-        if (Cb.size())
-        {
-            CLower = min(CLower, min(Cb));
-            CUpper = max(CUpper, max(Cb));
-        }
-    }
-    reduce(CLower, minOp<scalar>());
-    reduce(CUpper, maxOp<scalar>());
-}
-Info<< "Convection: " << (WENO5Convection ? word("WENO5") : word("div(phiS,C)"))
-    << " (" << convectionName.str().c_str() << ")"
-    << ", " << (rungeKutta3 ? "SSP-RK3" : "forward Euler")
-    << ", bounded-flux limiter "
-    << (boundedConvection ? "on" : "off");
-if (boundedConvection)
-{
-    Info<< " with global bounds [" << CLower << ", " << CUpper << "]";
-}
-Info<< "; flow " << flowModel << nl << endl;
+// Global bounds of the bounded-flux limiter
+const Pair<scalar> CBounds(controls.limiterBounds(C, closures.closePacking()));
+const scalar CLower = CBounds.first();
+const scalar CUpper = CBounds.second();
+controls.report(CBounds);
 
 // Particle velocity u_p = u_s + (1 - C) v(C) g/|g| (Eq. 5), for output.
 volVectorField Up
@@ -270,42 +177,12 @@ volVectorField Up
     Us
 );
 
-// Pressure convergence rules (see pEqn.H).
-const dictionary& pressureControls
-(
-    mesh.solutionDict().subDict("concentrationTransport")
-);
-const scalar fullSolveAboveResidual
-(
-    pressureControls.get<scalar>("fullSolveAboveResidual")
-);
-const scalar maxFinalResidual
-(
-    pressureControls.get<scalar>("maxFinalResidual")
-);
+// Pressure solve (pEqn.H): the last step's initial residual, and the solved
+// pressures of the last steps, newest first, for the extrapolated start.
 scalar p_rghLastInitialResidual = GREAT;
-
-// Each pressure solve starts from p_rgh extrapolated from the last steps
-// (order 0: the last pressure; 1: linear; 2: quadratic), so that the start
-// error is of that order in the per-step change and the solve is short.
-const label pressureExtrapolationOrder
-(
-    pressureControls.lookupOrDefault<label>("pressureExtrapolationOrder", 2)
-);
-if (pressureExtrapolationOrder < 0 || pressureExtrapolationOrder > 2)
-{
-    FatalIOErrorInFunction(pressureControls)
-        << "pressureExtrapolationOrder " << pressureExtrapolationOrder
-        << " is not 0, 1 or 2" << exit(FatalIOError);
-}
-// The solved pressures of the last steps, newest first.
-List<scalarField> p_rghHistory(pressureExtrapolationOrder + 1);
+List<scalarField> p_rghHistory(controls.pressureExtrapolationOrder() + 1);
 label p_rghHistorySize = 0;
 
 label pRefCell = 0;
 scalar pRefValue = 0;
-setRefCell
-(
-    p_rgh, pressureControls,
-    pRefCell, pRefValue
-);
+setRefCell(p_rgh, controls.pressureControls(), pRefCell, pRefValue);

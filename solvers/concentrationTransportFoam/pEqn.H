@@ -1,3 +1,6 @@
+// proppant-harness, concentrationTransportFoam: the pressure equation.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
 // Pressure Poisson equation (Eq. 9) for the slurry flux, buoyancy on faces:
 //     div(phiS) = -w leakOffRate,
 //     phiS = -M |Sf| snGrad(p_rgh) + phig,  phig = -M |Sf| g.x_f snGrad(rho).
@@ -6,7 +9,8 @@
     // Start from the solved pressures of the last steps, extrapolated.
     {
         const List<scalarField>& h = p_rghHistory;
-        const label order = min(p_rghHistorySize - 1, pressureExtrapolationOrder);
+        const label order =
+            min(p_rghHistorySize - 1, controls.pressureExtrapolationOrder());
         scalarField& pI = p_rgh.primitiveFieldRef();
         if (order == 1)
         {
@@ -53,7 +57,7 @@
         fvm::laplacian(Mf, p_rgh)
      ==
         fvc::div(phig)
-      + dimensionedScalar("leakOffRate", dimless/dimTime, leakOffRate)
+      + dimensionedScalar("leakOffRate", dimless/dimTime, controls.leakOffRate())
        *apertureRatio
     );
     pEqn.setReference(pRefCell, getRefCellValue(p_rgh, pRefCell));
@@ -63,22 +67,22 @@
     // keeps a fluid at rest at rest, the absolute floor matters where a small
     // error drives a flow comparable with the settling (near-static states).
     // A poor start (initial fields, a sudden change) continues to p_rghFinal.
-    dictionary controls(mesh.solver(p_rgh.select(false)));
-    const scalar floorTolerance = controls.get<scalar>("tolerance");
-    const scalar reduction = controls.get<scalar>("relTol");
-    controls.set
+    dictionary solverControls(mesh.solver(p_rgh.select(false)));
+    const scalar floorTolerance = solverControls.get<scalar>("tolerance");
+    const scalar reduction = solverControls.get<scalar>("relTol");
+    solverControls.set
     (
         "tolerance",
         max
         (
-            min(maxFinalResidual, reduction*p_rghLastInitialResidual),
+            min(controls.maxFinalResidual(), reduction*p_rghLastInitialResidual),
             floorTolerance
         )
     );
-    controls.set("relTol", 0);
-    const SolverPerformance<scalar> sp(pEqn.solve(controls));
+    solverControls.set("relTol", 0);
+    const SolverPerformance<scalar> sp(pEqn.solve(solverControls));
     p_rghLastInitialResidual = sp.initialResidual();
-    if (sp.initialResidual() > fullSolveAboveResidual)
+    if (sp.initialResidual() > controls.fullSolveAboveResidual())
     {
         pEqn.solve(mesh.solver(p_rgh.select(true)));
     }

@@ -1,6 +1,9 @@
+// proppant-harness, concentrationTransportFoam: slurry properties after the concentration update.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
 // Slurry properties at the new concentration, and the output velocities.
 rho = rhoF*(1 - C) + rhoP*C;
-if (slurryViscosityOn)
+if (controls.slurryViscosity())
 {
     mu = closures.viscosity(C);
 }
@@ -16,5 +19,5 @@ if (runTime.writeTime())
 
     // u_p = u_s + (1 - C) v(C) g/|g| (Eq. 5 with u_s = u_f + C v g/|g|)
     const volScalarField vs(closures.settlingSpeed(C));
-    Up = Us + (settlingOn ? (1 - C)*vs*gHat : 0*vs*gHat);
+    Up = Us + (controls.settling() ? (1 - C)*vs*gHat : 0*vs*gHat);
 }

@@ -1,3 +1,6 @@
+// proppant-harness, concentrationTransportFoam: one row of the proppant balance file.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
 {
     const scalar inventory = proppantInventory();
     const scalar error = (inventory - inventory0) - (proppantIn - proppantOut);

@@ -1,5 +1,6 @@
 /*---------------------------------------------------------------------------*\
     proppant-harness
+    SPDX-License-Identifier: GPL-3.0-or-later
 
 Application
     fracturePICFoam
@@ -8,33 +9,40 @@ Description
     MP-PIC method for proppant in a fracture slot (Zeng & Li 2020, Section
     2.2, Eqs. 10-12 and 14), on a one-cell-thick 2D mesh of thickness w.
 
-    Fluid: volume-averaged continuity and momentum with the net pressure
-    (hydrostatic part of the fluid removed, as in Eq. 12), in-plane viscous
-    stress, the parcels' momentum source, and the depth-averaged wall friction
+    Fluid (slotFluid): volume-averaged continuity and momentum with the net
+    pressure (hydrostatic part of the fluid removed, as in Eq. 12), in-plane
+    viscous stress, the parcels' momentum source, and the depth-averaged
+    wall friction
         f_wall = 12 mu(alpha_p) / (rho_f w^2) u_f
-    (Barree-Conway mu(alpha_p), closure library), treated implicitly, plus an
-    optional leak-off sink.
+    (Barree-Conway mu(alpha_p), libproppantModels), treated implicitly, plus
+    an optional leak-off sink.
 
-    Parcels: OpenFOAM's MPPIC cloud with the forces of kinematicCloudProperties
-    (Wen-Yu drag, gravity with buoyancy, pressure gradient, our wall damping),
-    implicit packing with the Harris-Crighton particle stress, rebound walls,
-    escape through the outlet.
+    Parcels: OpenFOAM's MPPIC cloud with the forces of
+    kinematicCloudProperties (Wen-Yu drag, gravity with buoyancy, pressure
+    gradient, and ours from libproppantParcels: particle stress, packing
+    barrier, wall damping), rebound walls, escape through the outlet.
 
-    Guards: a packing projection moves parcels out of any cell past close
-    packing into free neighbours, upwards first (packingProjection.H); the
+    Guards: the packing projection (libproppantParcels) moves parcels out of
+    any cell past close packing into free neighbours, upwards first; the
     particle volume fraction is capped (alphaP <= 1 - minFluidFraction)
-    before it enters the fluid equations, and the proppant
-    balance (mass in the slot, injected, escaped) is written every step to
-    postProcessing/proppantBalance/0/proppantBalance.dat.
+    before it enters the fluid equations.
+
+    The proppant balance (mass in the slot, injected, escaped through the
+    escapedMass cloud function's patches, their balance) is written every
+    step to postProcessing/proppantBalance/0/proppantBalance.dat.
 
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
 #include "pimpleControl.H"
-#include "proppantBalanceFile.H"
 #include "basicKinematicMPPICCloud.H"
 #include "proppantClosures.H"
 #include "caseParameterChecks.H"
+#include "proppantBalanceFile.H"
+#include "fracturePICControls.H"
+#include "slotFluid.H"
+#include "packingProjection.H"
+#include "EscapedMass.H"
 
 int main(int argc, char *argv[])
 {
@@ -59,30 +67,23 @@ int main(int argc, char *argv[])
         ++runTime;
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
+        // The parcels move in the fluid of the last step ...
         Info<< "Evolving " << kinematicCloud.name() << endl;
         kinematicCloud.evolve();
+        projection.apply(kinematicCloud);
 
-        #include "packingProjection.H"
-
-        #include "updatePhaseFraction.H"
-
+        // ... then the fluid sees where they went
+        fluid.updatePhaseFraction(kinematicCloud.theta());
+        fluid.setParcelSource(kinematicCloud.SU(fluid.U()));
         while (pimple.loop())
         {
-            #include "UEqn.H"
-
+            fluid.predictMomentum();
             while (pimple.correct())
             {
-                #include "pEqn.H"
+                fluid.correctPressure();
             }
         }
-
-        // Cell velocity consistent with the face fluxes. At a fixed-velocity
-        // inlet the pressure-gradient flux through the inlet face is zero, so
-        // the momentum-equation cell velocity there sees half the friction
-        // gradient (0.13 instead of 0.2 m/s in a clear slot at 100 cP) and
-        // would brake the injected parcels.
-        U = fvc::reconstruct(phi);
-        U.correctBoundaryConditions();
+        fluid.correctVelocity();
 
         #include "writeBalance.H"
 

@@ -1,5 +1,6 @@
 /*---------------------------------------------------------------------------*\
     proppant-harness
+    SPDX-License-Identifier: GPL-3.0-or-later
 
 Application
     proppantClosureTable

@@ -1,5 +1,6 @@
 /*---------------------------------------------------------------------------*\
-    proppant-harness: see proppantBalanceFile.H.
+    proppant-harness: the proppant balance file (see proppantBalanceFile.H).
+    SPDX-License-Identifier: GPL-3.0-or-later
 \*---------------------------------------------------------------------------*/
 
 #include "proppantBalanceFile.H"

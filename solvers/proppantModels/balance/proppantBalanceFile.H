@@ -1,5 +1,6 @@
 /*---------------------------------------------------------------------------*\
-    proppant-harness: closure library shared by both solvers.
+    proppant-harness: the proppant balance file both solvers write.
+    SPDX-License-Identifier: GPL-3.0-or-later
 
 Description
     The proppant balance file both solvers write every step:

@@ -1,82 +1,258 @@
 /*---------------------------------------------------------------------------*\
-    proppant-harness: checks of the case input (see caseParameterChecks.H).
+    proppant-harness: start-up checks of a case's input (see
+    caseParameterChecks.H).
+    SPDX-License-Identifier: GPL-3.0-or-later
 \*---------------------------------------------------------------------------*/
 
 #include "caseParameterChecks.H"
 #include "proppantClosures.H"
+#include "proppantParameterRegistry.H"
+#include "OStringStream.H"
+#include "Switch.H"
 
-Foam::scalar Foam::readInRange
-(
-    const dictionary& dict,
-    const word& key,
-    const scalar minValue,
-    const scalar maxValue,
-    const scalar defaultValue
-)
+namespace
 {
-    scalar value = defaultValue;
-    if (defaultValue == -GREAT || dict.found(key))
+
+using namespace Foam;
+using namespace Foam::proppantParameters;
+
+// The registry's numeric entry of that name, or nullptr
+const scalarEntry* findScalarEntry(const word& name)
+{
+    for (const scalarEntry* e = scalarEntries; e->name; ++e)
     {
-        value = dict.get<scalar>(key);
+        if (name == e->name)
+        {
+            return e;
+        }
     }
-    if (!(value >= minValue && value <= maxValue))
+    return nullptr;
+}
+
+
+// The entry's tokens (the entry must be present)
+const ITstream& entryTokens(const dictionary& dict, const word& name)
+{
+    return dict.findEntry(name)->stream();
+}
+
+
+// The entry's tokens joined by single spaces: how the registry writes a
+// choice ("limitedLinear 1") and how the messages show a word value.
+std::string joined(const dictionary& dict, const word& name)
+{
+    const ITstream& is = entryTokens(dict, name);
+    OStringStream os;
+    forAll(is, i)
     {
-        FatalIOErrorInFunction(dict)
-            << "Parameter '" << key << "' = " << value
-            << " is outside the allowed range [" << minValue << ", "
-            << maxValue << "] (SI units)" << exit(FatalIOError);
+        os << (i ? " " : "") << is[i];
+    }
+    return os.str();
+}
+
+
+// "[low, high] unit": an allowed range as the harness words it
+std::string rangeText(const scalar low, const scalar high, const char* unit)
+{
+    OStringStream os;
+    os << '[' << low << ", " << high << ']';
+    if (*unit)
+    {
+        os << ' ' << unit;
+    }
+    return os.str();
+}
+
+
+// The value of a numeric entry that is present, checked
+scalar checkedValue(const dictionary& dict, const scalarEntry& e)
+{
+    const scalar value =
+        e.downwardVector
+      ? mag(dict.get<vector>(e.name))
+      : dict.get<scalar>(e.name);
+
+    // Python refuses a fraction for a whole-number entry before it looks at
+    // the range; so do we.
+    if (e.integer && value != std::round(value))
+    {
+        FatalIOErrorInFunction(entryTokens(dict, e.name))
+            << "Parameter '" << e.name << "' = " << value
+            << " is not a whole number" << exit(FatalIOError);
+    }
+    // Written so that NaN fails too
+    if (!(value >= e.low && value <= e.high))
+    {
+        FatalIOErrorInFunction(entryTokens(dict, e.name))
+            << "Parameter '" << e.name << "' = " << value
+            << " is outside the allowed range "
+            << rangeText(e.low, e.high, e.unit).c_str() << exit(FatalIOError);
     }
     return value;
+}
+
+
+void checkSwitch(const dictionary& dict, const word& name)
+{
+    // Parsed here rather than by Switch's reader, so that a bad word gets
+    // the registry's message instead of OpenFOAM's.
+    const ITstream& is = entryTokens(dict, name);
+    bool valid = false;
+    if (is.size() == 1)
+    {
+        const token& t = is[0];
+        valid =
+            (t.isWord() && Switch(t.wordToken(), true).valid())
+         || (t.isLabel() && (t.labelToken() == 0 || t.labelToken() == 1));
+    }
+    if (!valid)
+    {
+        FatalIOErrorInFunction(is)
+            << "Parameter '" << name << "' = " << joined(dict, name).c_str()
+            << " is not allowed; allowed: on or off (true or false)"
+            << exit(FatalIOError);
+    }
+}
+
+
+void checkChoice(const dictionary& dict, const choiceEntry& c)
+{
+    const std::string value(joined(dict, c.name));
+    for (const char* const* s = c.choices; *s; ++s)
+    {
+        if (value == *s)
+        {
+            return;
+        }
+    }
+    OStringStream allowed;
+    for (const char* const* s = c.choices; *s; ++s)
+    {
+        allowed << (s == c.choices ? "" : ", ") << *s;
+    }
+    FatalIOErrorInFunction(entryTokens(dict, c.name))
+        << "Parameter '" << c.name << "' = " << value.c_str()
+        << " is not allowed; allowed: one of " << allowed.str().c_str()
+        << exit(FatalIOError);
+}
+
+
+void checkRelation(const dictionary& dict, const scalarRelation& r)
+{
+    const scalar left = readParameter(dict, r.left);
+    const scalar right = readParameter(dict, r.right);
+    const std::string op(r.op);
+    const bool holds =
+        op == "<" ? left < right
+      : op == "<=" ? left <= right
+      : left >= right;
+    if (!holds)
+    {
+        const char* words =
+            op == "<" ? "must be below"
+          : op == "<=" ? "must be at most"
+          : "must be at least";
+        FatalIOErrorInFunction(entryTokens(dict, r.left))
+            << "Parameter '" << r.left << "' = " << left << ' ' << words
+            << ' ' << r.right << " = " << right << exit(FatalIOError);
+    }
+}
+
+
+void checkRequirement(const dictionary& dict, const choiceRequirement& r)
+{
+    if (joined(dict, r.name) != r.value)
+    {
+        return;
+    }
+    const std::string other(joined(dict, r.required));
+    if (other != r.requiredValue)
+    {
+        FatalIOErrorInFunction(entryTokens(dict, r.name))
+            << "Parameter '" << r.name << "' = " << r.value << " needs "
+            << r.required << ' ' << r.requiredValue << " (" << r.why
+            << "), not " << other.c_str() << exit(FatalIOError);
+    }
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::readParameter(const dictionary& dict, const word& name)
+{
+    const proppantParameters::scalarEntry* e = findScalarEntry(name);
+    if (!e)
+    {
+        FatalErrorInFunction
+            << "'" << name << "' is not a numeric parameter of the registry"
+            << " (harness/case/parameters.py)" << exit(FatalError);
+    }
+    if (!dict.found(name) && e->optional)
+    {
+        return e->defaultValue;
+    }
+    // Absent and required: get() stops with the usual missing-entry error.
+    return checkedValue(dict, *e);
 }
 
 
 void Foam::checkCaseParameters
 (
     const dictionary& caseParameters,
-    const proppantClosures& closures,
     const Time& runTime
 )
 {
-    // name, lower, upper: the ranges of harness/config.py (a test compares them)
-    const scalar Ccp = closures.closePacking();
-    const std::initializer_list<std::tuple<const char*, scalar, scalar>> ranges
+    using namespace proppantParameters;
+    auto present = [&](const char* name) { return caseParameters.found(name); };
+
+    for (const scalarEntry* e = scalarEntries; e->name; ++e)
     {
-        {"length", 1e-3, 1e4},
-        {"height", 1e-3, 1e3},
-        {"aperture", 1e-5, 0.1},
-        {"inletVelocity", 0, 100},
-        {"inletConcentration", 0, Ccp},
-        {"initialConcentration", 0, Ccp},
-        {"leakOffRate", 0, 1e3},
-        {"parcelsPerCell", 0.1, 1e4},
-        {"wallDampingScale", 0, 1e3},
-        {"minFluidFraction", 0.01, 0.9},
-        {"particleStressPSolid", 1e-3, 1e6},
-        {"particleStressBeta", 1, 10},
-        {"particleStressEps", 1e-9, 1},
-        {"endTime", 1e-6, 1e6},
-        {"deltaT", 1e-8, 10},
-        {"writeInterval", 1e-6, 1e6},
-        {"maxCourant", 1e-3, 1}
-    };
-    for (const auto& r : ranges)
-    {
-        if (caseParameters.found(std::get<0>(r)))
+        if (present(e->name))
         {
-            readInRange
-            (
-                caseParameters, std::get<0>(r), std::get<1>(r), std::get<2>(r)
-            );
+            checkedValue(caseParameters, *e);
+        }
+    }
+    for (const char* const* s = switchEntries; *s; ++s)
+    {
+        if (present(*s))
+        {
+            checkSwitch(caseParameters, *s);
+        }
+    }
+    for (const choiceEntry* c = choiceEntries; c->name; ++c)
+    {
+        if (present(c->name))
+        {
+            checkChoice(caseParameters, *c);
+        }
+    }
+    for (const scalarRelation* r = scalarRelations; r->left; ++r)
+    {
+        if (present(r->left) && present(r->right))
+        {
+            checkRelation(caseParameters, *r);
+        }
+    }
+    for (const choiceRequirement* r = choiceRequirements; r->name; ++r)
+    {
+        if (present(r->name) && present(r->required))
+        {
+            checkRequirement(caseParameters, *r);
         }
     }
 
     // system/controlDict may set its own deltaT: a zero step never advances.
+    const scalarEntry& dtRange = *findScalarEntry("deltaT");
     const scalar dt = runTime.deltaTValue();
-    if (!(dt >= 1e-8 && dt <= 10))
+    if (!(dt >= dtRange.low && dt <= dtRange.high))
     {
         FatalIOErrorInFunction(runTime.controlDict())
             << "deltaT = " << dt << " (system/controlDict) is outside the"
-            << " allowed range [1e-08, 10] s" << exit(FatalIOError);
+            << " allowed range "
+            << rangeText(dtRange.low, dtRange.high, dtRange.unit).c_str()
+            << exit(FatalIOError);
     }
 }
 
@@ -111,3 +287,6 @@ void Foam::checkVolumeFraction
         check(Cp, "patch " + Cp.patch().name());
     }
 }
+
+
+// ************************************************************************* //

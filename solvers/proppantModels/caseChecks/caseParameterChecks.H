@@ -1,11 +1,20 @@
 /*---------------------------------------------------------------------------*\
-    proppant-harness: checks of the case input that both solvers share.
+    proppant-harness: start-up checks of a case's input, against the
+    parameter registry.
+    SPDX-License-Identifier: GPL-3.0-or-later
 
+Description
     A case edited by hand and rerun with ./Allrun is checked here against the
-    same ranges as the harness's own parameters (harness/config.py), so that a
-    value out of range stops the run at start-up with a message naming the
-    entry and the range, instead of running on (C above close packing) or
-    never advancing (deltaT 0).
+    registry the harness itself validates with (harness/case/parameters.py,
+    seen from C++ through the header harness/case/codegen.py writes at build
+    time: proppantParameterRegistry.H). A value the harness would refuse
+    stops the run at start-up with the harness's own words (capitalised),
+    instead of running on (C above close packing) or never advancing
+    (deltaT 0). Nothing here retypes a range, a default or a choice.
+
+SourceFiles
+    caseParameterChecks.C
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef caseParameterChecks_H
@@ -20,24 +29,21 @@ namespace Foam
 
 class proppantClosures;
 
-//- Read a scalar entry; a value outside [minValue, maxValue] is a fatal
-//  error naming the entry and the range. Without a default the entry must
-//  be present.
-scalar readInRange
-(
-    const dictionary& dict,
-    const word& key,
-    const scalar minValue,
-    const scalar maxValue,
-    const scalar defaultValue = -GREAT
-);
+//- A numeric registry entry of dict, checked against its range (and for a
+//  whole number where the registry says so). Absent: the registry default
+//  if the entry is optional, else the usual missing-entry error. A name the
+//  registry does not know is a FatalError (a solver may read no parameter
+//  the registry does not declare). The gravity entry reads as the magnitude
+//  of its vector.
+scalar readParameter(const dictionary& dict, const word& name);
 
-//- Injection, leak-off and time controls of constant/caseParameters (those
-//  present), and the time step the run actually uses (system/controlDict).
+//- Every registry entry present in caseParameters: numeric ranges, whole
+//  numbers, switches, choices, the relations between entries and the
+//  choices that need another; then the time step the run really uses
+//  (system/controlDict may set its own) against the deltaT range.
 void checkCaseParameters
 (
     const dictionary& caseParameters,
-    const proppantClosures& closures,
     const Time& runTime
 );
 

@@ -1,6 +1,6 @@
 /*---------------------------------------------------------------------------*\
-    proppant-harness: closure library shared by both solvers.
-    See proppantClosures.H for the equations.
+    proppant-harness: the closures of Zeng & Li (2020), see proppantClosures.H.
+    SPDX-License-Identifier: GPL-3.0-or-later
 \*---------------------------------------------------------------------------*/
 
 #include "proppantClosures.H"
@@ -10,19 +10,17 @@
 
 Foam::proppantClosures::proppantClosures(const dictionary& dict)
 :
-    rhoFluid_(readInRange(dict, "rhoFluid", 1, 1e5)),
-    muFluid_(readInRange(dict, "muFluid", 1e-6, 1e3)),
-    rhoParticle_(readInRange(dict, "rhoParticle", 1, 1e5)),
-    dParticle_(readInRange(dict, "dParticle", 1e-7, 1e-1)),
-    closePacking_(readInRange(dict, "closePacking", 0.1, 0.74)),
-    gravity_(mag(dict.get<vector>("gravity"))),
-    viscosityExponent_(readInRange(dict, "viscosityExponent", 0, 10, 1.82)),
-    maxViscosityRatio_(readInRange(dict, "maxViscosityRatio", 1, 1e12, 1e4)),
-    packingCutoffWidth_
-    (
-        readInRange(dict, "packingCutoffWidth", 1e-6, closePacking_, 0.05)
-    ),
-    hinderedExponent_(readInRange(dict, "hinderedExponent", 0, 10, 3.65))
+    // Ranges and the defaults of the optional constants: the registry's
+    rhoFluid_(readParameter(dict, "rhoFluid")),
+    muFluid_(readParameter(dict, "muFluid")),
+    rhoParticle_(readParameter(dict, "rhoParticle")),
+    dParticle_(readParameter(dict, "dParticle")),
+    closePacking_(readParameter(dict, "closePacking")),
+    gravity_(readParameter(dict, "gravity")),
+    viscosityExponent_(readParameter(dict, "viscosityExponent")),
+    maxViscosityRatio_(readParameter(dict, "maxViscosityRatio")),
+    packingCutoffWidth_(readParameter(dict, "packingCutoffWidth")),
+    hinderedExponent_(readParameter(dict, "hinderedExponent"))
 {}
 
 

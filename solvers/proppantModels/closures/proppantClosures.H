@@ -1,5 +1,6 @@
 /*---------------------------------------------------------------------------*\
-    proppant-harness: closure library shared by both solvers.
+    proppant-harness: the closures of Zeng & Li (2020) that both solvers use.
+    SPDX-License-Identifier: GPL-3.0-or-later
 
 Class
     Foam::proppantClosures
@@ -21,10 +22,12 @@ Description
       - the packing cut-off f(C): 1 below Ccp - packingCutoffWidth, a cubic
         smooth step to 0 at Ccp, so settling stops smoothly at close packing.
 
-    All coefficients come from one dictionary (the case's caseParameters):
-        rhoFluid, muFluid, rhoParticle, dParticle, closePacking, gravity,
-        and optionally viscosityExponent (1.82), maxViscosityRatio (1e4),
-        packingCutoffWidth (0.05), hinderedExponent (3.65).
+    All coefficients come from one dictionary (the case's caseParameters),
+    read through the parameter registry (readParameter: its ranges, and its
+    defaults for the optional viscosityExponent, maxViscosityRatio,
+    packingCutoffWidth and hinderedExponent): rhoFluid, muFluid,
+    rhoParticle, dParticle, closePacking, gravity (the magnitude of the
+    vector).
 
     Python mirror: harness/closures.py (tests hold the two together).
 

@@ -1,5 +1,6 @@
 /*---------------------------------------------------------------------------*\
     proppant-harness: WENO5 face interpolation (see WENO5.H).
+    SPDX-License-Identifier: GPL-3.0-or-later
 \*---------------------------------------------------------------------------*/
 
 #include "WENO5.H"

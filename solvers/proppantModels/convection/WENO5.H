@@ -1,5 +1,7 @@
 /*---------------------------------------------------------------------------*\
-    proppant-harness
+    proppant-harness: the WENO5 face interpolation of the concentration
+    method.
+    SPDX-License-Identifier: GPL-3.0-or-later
 
 Class
     Foam::WENO5

@@ -1,5 +1,6 @@
 /*---------------------------------------------------------------------------*\
     proppant-harness: upwind stencils of the WENO5 scheme, built once per mesh.
+    SPDX-License-Identifier: GPL-3.0-or-later
 \*---------------------------------------------------------------------------*/
 
 #include "WENO5Stencil.H"

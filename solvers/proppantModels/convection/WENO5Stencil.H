@@ -1,5 +1,6 @@
 /*---------------------------------------------------------------------------*\
-    proppant-harness
+    proppant-harness: the stencils of the WENO5 face interpolation.
+    SPDX-License-Identifier: GPL-3.0-or-later
 
 Class
     Foam::WENO5Stencil

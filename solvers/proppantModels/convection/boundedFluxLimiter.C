@@ -1,5 +1,6 @@
 /*---------------------------------------------------------------------------*\
     proppant-harness: global-bounds flux limiter (see boundedFluxLimiter.H).
+    SPDX-License-Identifier: GPL-3.0-or-later
 \*---------------------------------------------------------------------------*/
 
 #include "boundedFluxLimiter.H"

@@ -1,5 +1,7 @@
 /*---------------------------------------------------------------------------*\
-    proppant-harness
+    proppant-harness: the global-bounds flux limiter of the concentration
+    method.
+    SPDX-License-Identifier: GPL-3.0-or-later
 
 Function
     Foam::limitFluxToBounds

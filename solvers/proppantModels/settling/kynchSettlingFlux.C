@@ -1,5 +1,6 @@
 /*---------------------------------------------------------------------------*\
-    proppant-harness: see kynchSettlingFlux.H.
+    proppant-harness: the Kynch settling flux (see kynchSettlingFlux.H).
+    SPDX-License-Identifier: GPL-3.0-or-later
 \*---------------------------------------------------------------------------*/
 
 #include "kynchSettlingFlux.H"

@@ -1,5 +1,6 @@
 /*---------------------------------------------------------------------------*\
-    proppant-harness: closure library shared by both solvers.
+    proppant-harness: the settling flux of the concentration method.
+    SPDX-License-Identifier: GPL-3.0-or-later
 
 Class
     Foam::kynchSettlingFlux

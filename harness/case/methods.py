@@ -1,0 +1,119 @@
+"""The two methods, each described by one record: everything the harness needs to know
+about a method (its templates, solver, fields, balance file, checks) is here.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..errors import HarnessError
+
+#: Both solvers write their proppant balance every step into
+#: BALANCE_DIR/<start time>/BALANCE_FILE.
+BALANCE_DIR = "postProcessing/proppantBalance"
+BALANCE_FILE = "proppantBalance.dat"
+
+
+@dataclass(frozen=True)
+class Balance:
+    """The columns of a solver's balance file, by their header names. Amounts are in
+    `unit`: particle volume (m3) or particle mass (kg)."""
+
+    unit: str
+    in_slot: str
+    injected: str
+    left: str  # through the outlets
+    error: str  # in_slot + left - injected - initial, the solver's own
+    parcels: str | None = None
+    max_fraction: str | None = None
+
+
+@dataclass(frozen=True)
+class Method:
+    key: str  # the name on the command line and in folder names
+    label: str  # the name in reports
+    solver: str  # the OpenFOAM application
+    fraction_field: str  # the particle volume fraction cell field it writes
+    balance: Balance
+    #: Roache's fallback order of the method's spatial discretisation (grid studies)
+    formal_order: float
+    #: the verification checks this method has
+    checks: tuple[str, ...]
+    #: the pressure field of the Hele-Shaw check and whether it is kinematic (p / rho)
+    pressure_field: str
+    kinematic_pressure: bool
+    #: Allrun steps between blockMesh and the solver
+    preprocessing: tuple[str, ...] = ()
+    #: parcels (an OpenFOAM cloud): the initial suspension is rendered as parcel groups
+    lagrangian: bool = False
+
+
+CONCENTRATION = Method(
+    key="concentration",
+    label="concentration",
+    solver="concentrationTransportFoam",
+    fraction_field="C",
+    balance=Balance(
+        "m3",
+        in_slot="inventory",
+        injected="cumulativeIn",
+        left="cumulativeOut",
+        error="balanceError",
+    ),
+    # TVD (vanLeer) transport is second order on smooth data; WENO5's fifth order shows
+    # only on smooth fields, and the bank's edges are not smooth
+    formal_order=2.0,
+    checks=("hele-shaw", "settling", "gravity-current", "mass", "rest", "advection"),
+    pressure_field="p_rgh",
+    kinematic_pressure=False,
+    preprocessing=("setFields",),
+)
+
+MPPIC = Method(
+    key="mppic",
+    label="MP-PIC",
+    solver="fracturePICFoam",
+    fraction_field="alphaP",
+    balance=Balance(
+        "kg",
+        in_slot="massInSlot",
+        injected="massInjected",
+        left="massEscaped",
+        error="balanceError",
+        parcels="nParcels",
+        max_fraction="maxParticleFraction",
+    ),
+    # the cell averaging of parcels is first order
+    formal_order=1.0,
+    checks=("hele-shaw", "settling", "mass"),
+    pressure_field="p",
+    kinematic_pressure=True,
+    lagrangian=True,
+)
+
+#: key -> method, in the order reports show them.
+METHODS: dict[str, Method] = {m.key: m for m in (CONCENTRATION, MPPIC)}
+KEYS = tuple(METHODS)
+
+
+def method(key: str) -> Method:
+    try:
+        return METHODS[key]
+    except KeyError:
+        raise HarnessError(f"method '{key}' is not one of {', '.join(KEYS)}") from None
+
+
+def by_solver(solver: str) -> Method:
+    for m in METHODS.values():
+        if m.solver == solver:
+            return m
+    raise HarnessError(
+        f"the harness compares {', '.join(m.solver for m in METHODS.values())} cases, not {solver}"
+    )
+
+
+def by_label(label: str) -> Method | None:
+    for m in METHODS.values():
+        if m.label == label:
+            return m
+    return None

@@ -1,0 +1,470 @@
+"""The parameter registry: every entry of a case's constant/caseParameters, declared once.
+
+A parameter's name, SI unit, allowed range, default, choices and meaning live here and
+nowhere else. Everything else reads this module:
+- harness/case/case.py validates cases against it;
+- templates/common/constant/caseParameters.j2 renders every entry with its unit, range
+  and meaning as the comment;
+- harness/case/codegen.py writes the C++ header the solvers' start-up checks, the closure
+  library and the solvers' option parsing (OpenFOAM Enum<>) read, at build time;
+- harness/closures.py takes its defaults from it;
+- the relations between parameters (RELATIONS) are checked by both the harness and the
+  solvers from the same list.
+
+Only the standard library: the build runs `python3 -m harness.case.codegen` before the
+virtual environment exists.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TypeAlias
+
+Value: TypeAlias = bool | int | float | str
+
+
+@dataclass(frozen=True)
+class Group:
+    """A section of caseParameters: its title comment."""
+
+    key: str
+    title: str
+
+
+GROUPS = (
+    Group(
+        "geometry",
+        "Slot geometry and mesh: x along the slot (inlet at x = 0), y up, z across "
+        "the aperture (the mesh is one cell thick).",
+    ),
+    Group(
+        "fluid", "Carrier fluid. Reynolds number Re = rhoFluid inletVelocity aperture / muFluid."
+    ),
+    Group("proppant", "Proppant and closures (Zeng & Li 2020, Eqs. 16-18)."),
+    Group("injection", "Injection through the inlet (x = 0) and leak-off."),
+    Group("switches", "Physics switches (verification cases turn these off)."),
+    Group("mppic", "MP-PIC method (fracturePICFoam, constant/kinematicCloudProperties)."),
+    Group("numerics", "Time and numerics."),
+)
+
+
+@dataclass(frozen=True)
+class Spec:
+    """One caseParameters entry. `low`/`high` bound numbers (inclusive); `choices` list
+    the allowed words; a bool is an OpenFOAM switch (on/off)."""
+
+    name: str
+    default: Value
+    unit: str
+    doc: str
+    group: str
+    low: float | None = None
+    high: float | None = None
+    choices: tuple[str, ...] = ()
+    #: the solver may fall back to the default when the entry is absent (closure
+    #: constants); every other entry must be in the dictionary
+    optional: bool = False
+    #: the solver parses this choice into an OpenFOAM Enum<> (the header has the enum)
+    solver_enum: bool = False
+    #: gravity: the magnitude here, the dictionary holds the vector (0 -g 0)
+    downward_vector: bool = False
+
+    @property
+    def kind(self) -> type:
+        return type(self.default)
+
+    @property
+    def numeric(self) -> bool:
+        return self.kind in (int, float)
+
+    def describe_range(self) -> str:
+        if self.kind is bool:
+            return "on or off (true or false)"
+        if self.choices:
+            return "one of " + ", ".join(self.choices)
+        return f"[{self.low:g}, {self.high:g}]" + (f" {self.unit}" if self.unit else "")
+
+    def foam(self, value: Value) -> str:
+        """The value as it is written into the dictionary."""
+        if self.kind is bool:
+            return "on" if value else "off"
+        if self.downward_vector:
+            return f"(0 {-float(value)!r} 0)"
+        if isinstance(value, float):
+            return repr(value)
+        return str(value)
+
+    def comment(self) -> str:
+        """Meaning, range and unit: the entry's comment in caseParameters."""
+        return f"{self.doc}; allowed: {self.describe_range()}"
+
+    def coerce(self, value: object) -> Value:
+        """The value as this entry's type, or ValueError (booleans only as booleans or
+        the words OpenFOAM accepts for a switch)."""
+        kind = self.kind
+        if kind is bool:
+            if isinstance(value, bool):
+                return value
+            if isinstance(value, str):
+                word = value.strip().lower()
+                if word in ("true", "on", "yes"):
+                    return True
+                if word in ("false", "off", "no"):
+                    return False
+            raise ValueError(value)
+        if isinstance(value, bool):
+            raise ValueError(value)
+        if kind is int:
+            number = float(value)  # type: ignore[arg-type]
+            if not math.isfinite(number) or number != int(number):
+                raise ValueError(value)
+            return int(number)
+        if kind is float:
+            number = float(value)  # type: ignore[arg-type]
+            if not math.isfinite(number):
+                raise ValueError(value)
+            return number
+        if not isinstance(value, str):
+            raise ValueError(value)
+        return value.strip()
+
+    def problem(self, value: Value) -> str | None:
+        """Why value is not allowed for this entry, or None."""
+        if self.choices and value not in self.choices:
+            return (
+                f"parameter '{self.name}' = {value!r} is not allowed; allowed: "
+                f"{self.describe_range()}"
+            )
+        if self.numeric and not (self.low <= value <= self.high):  # type: ignore[operator]
+            return (
+                f"parameter '{self.name}' = {value!r} is outside the allowed range "
+                f"{self.describe_range()}"
+            )
+        return None
+
+
+def _specs(*specs: Spec) -> dict[str, Spec]:
+    return {s.name: s for s in specs}
+
+
+#: name -> spec, in the order of constant/caseParameters.
+PARAMETERS: dict[str, Spec] = _specs(
+    # slot geometry and mesh
+    Spec("length", 1.0, "m", "slot length along x", "geometry", 1e-3, 1e4),
+    Spec("height", 0.25, "m", "slot height along y (gravity along -y)", "geometry", 1e-3, 1e3),
+    Spec("aperture", 0.005, "m", "fracture width w (the mesh thickness)", "geometry", 1e-5, 0.1),
+    Spec("cellsX", 100, "", "cells along x", "geometry", 1, 100_000),
+    Spec("cellsY", 25, "", "cells along y", "geometry", 1, 100_000),
+    # fluid
+    Spec("rhoFluid", 1000.0, "kg/m^3", "carrier fluid density", "fluid", 1.0, 1e5),
+    Spec("muFluid", 1e-3, "Pa s", "carrier fluid dynamic viscosity", "fluid", 1e-6, 1e3),
+    # proppant and closures
+    Spec("rhoParticle", 2500.0, "kg/m^3", "proppant particle density", "proppant", 1.0, 1e5),
+    Spec("dParticle", 6e-4, "m", "proppant particle diameter", "proppant", 1e-7, 1e-1),
+    Spec(
+        "closePacking", 0.6, "", "close-packing particle volume fraction Ccp", "proppant", 0.1, 0.74
+    ),
+    Spec(
+        "viscosityExponent",
+        1.82,
+        "",
+        "Barree-Conway exponent n: mu = mu0/(1 - C/Ccp)^n (Eq. 16)",
+        "proppant",
+        0.0,
+        10.0,
+        optional=True,
+    ),
+    Spec(
+        "maxViscosityRatio",
+        1e4,
+        "",
+        "cap of mu(C)/mu0 in the bank",
+        "proppant",
+        1.0,
+        1e12,
+        optional=True,
+    ),
+    Spec(
+        "packingCutoffWidth",
+        0.05,
+        "",
+        "settling goes smoothly to 0 over [Ccp - width, Ccp]",
+        "proppant",
+        1e-6,
+        0.74,
+        optional=True,
+    ),
+    Spec(
+        "hinderedExponent",
+        3.65,
+        "",
+        "Wen-Yu voidage exponent: drag per particle mass ~ alpha_f^-3.65",
+        "proppant",
+        0.0,
+        10.0,
+        optional=True,
+    ),
+    Spec(
+        "gravity",
+        9.81,
+        "m/s^2",
+        "gravity magnitude (the vector points along -y)",
+        "proppant",
+        0.0,
+        100.0,
+        downward_vector=True,
+    ),
+    # injection and leak-off
+    Spec("inletVelocity", 0.2, "m/s", "slurry speed through the inlet", "injection", 0.0, 100.0),
+    Spec(
+        "inletConcentration", 0.2, "", "particle volume fraction injected", "injection", 0.0, 0.74
+    ),
+    Spec(
+        "initialConcentration",
+        0.0,
+        "",
+        "uniform initial particle volume fraction",
+        "injection",
+        0.0,
+        0.74,
+    ),
+    Spec(
+        "leakOffRate", 0.0, "1/s", "fluid leak-off per unit aperture volume", "injection", 0.0, 1e3
+    ),
+    # physics switches
+    Spec("settling", True, "", "hindered settling on/off", "switches"),
+    Spec(
+        "slurryViscosity",
+        True,
+        "",
+        "Barree-Conway slurry viscosity on/off (off: mu = muFluid)",
+        "switches",
+    ),
+    # MP-PIC
+    Spec(
+        "parcelsPerCell",
+        10.0,
+        "",
+        "parcels in a cell at the inlet concentration (the parcel basis)",
+        "mppic",
+        0.1,
+        1e4,
+    ),
+    Spec(
+        "wallFriction",
+        True,
+        "",
+        "Barree-Conway wall friction 12 mu(alpha_p)/(rho_f w^2) on the fluid, on/off",
+        "mppic",
+    ),
+    Spec(
+        "wallDampingScale",
+        1.0,
+        "",
+        "multiplies the Faxen wall-damping rate 1/tauW (0 = off)",
+        "mppic",
+        0.0,
+        1e3,
+    ),
+    Spec(
+        "minFluidFraction",
+        0.3,
+        "",
+        "floor of the fluid fraction in the fluid equations",
+        "mppic",
+        0.01,
+        0.9,
+    ),
+    Spec(
+        "particleStressPSolid",
+        100.0,
+        "Pa",
+        "Harris-Crighton particle stress scale",
+        "mppic",
+        1e-3,
+        1e6,
+    ),
+    Spec(
+        "particleStressBeta",
+        5.0,
+        "",
+        "Harris-Crighton exponent: the stress is negligible far from packing",
+        "mppic",
+        1.0,
+        10.0,
+    ),
+    Spec(
+        "particleStressEps",
+        1e-2,
+        "",
+        "Harris-Crighton regularisation at packing",
+        "mppic",
+        1e-9,
+        1.0,
+    ),
+    Spec(
+        "particleStressMaxCellFraction",
+        0.25,
+        "",
+        "cap of the particle-stress acceleration: at most this fraction of a cell per step",
+        "mppic",
+        1e-3,
+        1.0,
+    ),
+    Spec(
+        "packingProjection",
+        True,
+        "",
+        "move whole parcels out of cells past close "
+        "packing into free neighbours after each step, on/off",
+        "mppic",
+    ),
+    Spec(
+        "packingProjectionTolerance",
+        0.02,
+        "",
+        "the projection acts on cells above closePacking + this",
+        "mppic",
+        0.0,
+        0.5,
+    ),
+    Spec(
+        "packingProjectionMaxSweeps",
+        50,
+        "",
+        "largest number of projection sweeps per step",
+        "mppic",
+        1,
+        10_000,
+    ),
+    Spec(
+        "cloudMaxCourant",
+        0.3,
+        "",
+        "largest fraction of a cell a parcel crosses in one tracking sub-step (the cloud's maxCo)",
+        "mppic",
+        1e-3,
+        1.0,
+    ),
+    # time and numerics
+    Spec("endTime", 4.0, "s", "simulated time", "numerics", 1e-6, 1e6),
+    Spec("deltaT", 5e-3, "s", "time step", "numerics", 1e-8, 10.0),
+    Spec("writeInterval", 0.5, "s", "interval between written fields", "numerics", 1e-6, 1e6),
+    Spec(
+        "maxCourant",
+        0.5,
+        "",
+        "concentration Courant limit, sub-cycled above (OpenFOAM's "
+        "cell sense 0.5 sum|phi| dt/V; 0.5 is safe for WENO5 + SSP-RK3, 1 is the bound of "
+        "the limiter's upwind step)",
+        "numerics",
+        1e-3,
+        1.0,
+    ),
+    Spec(
+        "convectionScheme",
+        "WENO5",
+        "",
+        "face interpolation of C in div(phiS,C) (system/fvSchemes)",
+        "numerics",
+        choices=("upwind", "vanLeer", "MUSCL", "limitedLinear 1", "Minmod", "WENO5"),
+    ),
+    Spec(
+        "timeIntegration",
+        "RK3",
+        "",
+        "explicit concentration update: SSP Runge-Kutta 3 "
+        "(WENO5 needs it) or forward Euler (TVD schemes)",
+        "numerics",
+        choices=("RK3", "Euler"),
+        solver_enum=True,
+    ),
+    Spec(
+        "boundedConvection",
+        "auto",
+        "",
+        "global-bounds flux limiter toward upwind (auto: on for WENO5)",
+        "numerics",
+        choices=("auto", "on", "off"),
+        solver_enum=True,
+    ),
+    Spec(
+        "flowModel",
+        "darcy",
+        "",
+        "slurry flux: darcy (the pressure equation) or prescribed "
+        "(phiS from the initial Us, no pressure solve; verification)",
+        "numerics",
+        choices=("darcy", "prescribed"),
+        solver_enum=True,
+    ),
+)
+
+
+@dataclass(frozen=True)
+class Relation:
+    """left OP right between two numeric parameters (OP one of <, <=, >=)."""
+
+    left: str
+    op: str
+    right: str
+
+    def holds(self, values: dict[str, Value]) -> bool:
+        a, b = float(values[self.left]), float(values[self.right])
+        return {"<": a < b, "<=": a <= b, ">=": a >= b}[self.op]
+
+    def message(self, values: dict[str, Value]) -> str:
+        words = {"<": "must be below", "<=": "must be at most", ">=": "must be at least"}
+        return (
+            f"parameter '{self.left}' = {values[self.left]!r} {words[self.op]} "
+            f"{self.right} = {values[self.right]!r}"
+        )
+
+
+@dataclass(frozen=True)
+class Requires:
+    """A choice that needs another: name = value only with required = required_value."""
+
+    name: str
+    value: str
+    required: str
+    required_value: str
+    why: str
+
+    def holds(self, values: dict[str, Value]) -> bool:
+        return values[self.name] != self.value or values[self.required] == self.required_value
+
+    def message(self, values: dict[str, Value]) -> str:
+        return (
+            f"parameter '{self.name}' = {self.value} needs {self.required} "
+            f"{self.required_value} ({self.why}), not {values[self.required]}"
+        )
+
+
+#: Relations between parameters, checked by the harness and (codegen) by the solvers.
+RELATIONS: tuple[Relation | Requires, ...] = (
+    Relation("inletConcentration", "<", "closePacking"),
+    Relation("initialConcentration", "<", "closePacking"),
+    Relation("packingCutoffWidth", "<", "closePacking"),
+    Relation("writeInterval", ">=", "deltaT"),
+    Requires(
+        "convectionScheme",
+        "WENO5",
+        "timeIntegration",
+        "RK3",
+        "SSP Runge-Kutta 3; forward Euler is unstable with WENO5",
+    ),
+)
+
+
+def defaults() -> dict[str, Value]:
+    return {name: spec.default for name, spec in PARAMETERS.items()}
+
+
+def problems(values: dict[str, Value]) -> list[str]:
+    """Every range, choice and relation that values break (empty: all allowed)."""
+    found = [m for name, spec in PARAMETERS.items() if (m := spec.problem(values[name]))]
+    if not found:
+        found = [r.message(values) for r in RELATIONS if not r.holds(values)]
+    return found

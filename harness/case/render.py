@@ -1,0 +1,166 @@
+"""Render a case into a plain OpenFOAM case folder from templates/.
+
+The template tree mirrors the case tree: templates/common/ is shared by both methods,
+templates/<method>/ adds the method's files; `X.j2` becomes `X`, other files are copied.
+jinja2 runs with StrictUndefined, so a template can only place what the case defines.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import shutil
+from pathlib import Path
+from typing import Any
+
+import jinja2
+import numpy as np
+
+from ..errors import HarnessError
+from ..toolchain import Toolchain
+from .case import REPO_ROOT, Case
+from .methods import method as method_record
+from .parameters import GROUPS, PARAMETERS
+
+TEMPLATES = REPO_ROOT / "templates"
+EXECUTABLE = {"Allrun", "Allclean"}
+_PARTIALS = {"header.j2"}
+#: Rendered once per initial-parcel group, not as a single file.
+_PER_GROUP = "kinematicCloudPositions.j2"
+
+
+def initial_parcel_groups(case: Case) -> list[dict]:
+    """The MP-PIC method's initial parcels: k x k parcels per cell (k^2 ~ parcelsPerCell)
+    at mid-aperture, each placed at random inside its own sub-cell (a seeded jitter: on a
+    regular lattice whole rows cross cell faces in the same step, and the coherent jumps
+    of the fluid fraction shake the fluid), each carrying the concentration of the last
+    region that contains it (setFields' order), else initialConcentration. One group
+    (one manualInjection) per distinct concentration."""
+    p = case.parameters
+    if not case.regions and p["initialConcentration"] <= 0:
+        return []
+    k = max(1, round(math.sqrt(p["parcelsPerCell"])))
+    sx = p["length"] / (p["cellsX"] * k)
+    sy = p["height"] / (p["cellsY"] * k)
+    xs = (np.arange(p["cellsX"] * k) + 0.5) * sx
+    ys = (np.arange(p["cellsY"] * k) + 0.5) * sy
+    X, Y = np.meshgrid(xs, ys)
+    rng = np.random.default_rng(12345)
+    X = X + rng.uniform(-0.5, 0.5, X.shape) * sx
+    Y = Y + rng.uniform(-0.5, 0.5, Y.shape) * sy
+    C = np.full(X.shape, p["initialConcentration"])
+    for r in case.regions:
+        C[(r.x0 <= X) & (r.x1 >= X) & (r.y0 <= Y) & (r.y1 >= Y)] = r.C
+    groups = []
+    for c in sorted(set(np.unique(C)) - {0.0}):
+        mask = c == C
+        positions = np.column_stack([X[mask], Y[mask], np.full(mask.sum(), p["aperture"] / 2)])
+        groups.append(
+            {
+                "C": float(c),
+                "cell_area": sx * sy,
+                "count": int(mask.sum()),
+                "positions": positions.tolist(),
+            }
+        )
+    return groups
+
+
+def initial_field_text(case: Case) -> dict[str, str]:
+    """OpenFOAM text of the case's explicit initial fields (Case.initial_fields): a scalar
+    field as a nonuniform list of cell values, a vector as a uniform value."""
+    p = case.parameters
+    text = {}
+    for name, values in case.initial_fields.items():
+        values = np.asarray(values, dtype=float)
+        if values.shape == (3,):
+            text[name] = "uniform (" + " ".join(f"{v!r}" for v in values.tolist()) + ")"
+            continue
+        if values.ndim != 1 or values.size != p["cellsX"] * p["cellsY"]:
+            raise HarnessError(
+                f"initial field {name}: {values.size} values for "
+                f"{p['cellsX']} x {p['cellsY']} cells"
+            )
+        if not np.all(np.isfinite(values)):
+            raise HarnessError(f"initial field {name} has non-finite values")
+        body = "\n".join(f"{v:.17g}" for v in values.tolist())
+        text[name] = f"nonuniform List<scalar>\n{values.size}\n(\n{body}\n)"
+    return text
+
+
+def parameter_groups(case: Case) -> list[dict]:
+    """The registry's entries with this case's values, section by section."""
+    return [
+        {
+            "title": g.title,
+            "entries": [
+                (s, case.parameters[s.name]) for s in PARAMETERS.values() if s.group == g.key
+            ],
+        }
+        for g in GROUPS
+    ]
+
+
+def _environment() -> jinja2.Environment:
+    return jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(TEMPLATES)),
+        undefined=jinja2.StrictUndefined,
+        keep_trailing_newline=True,
+        autoescape=False,
+    )
+
+
+def _sources(method: str) -> dict[Path, Path]:
+    """Relative output path -> template file; the method's tree overrides common/."""
+    files: dict[Path, Path] = {}
+    for tree in ("common", method):
+        root = TEMPLATES / tree
+        for path in sorted(root.rglob("*")):
+            if path.is_file() and path.name not in _PARTIALS:
+                rel = path.relative_to(root)
+                out = rel.with_suffix("") if rel.suffix == ".j2" else rel
+                files[out] = path
+    return files
+
+
+def render_case(case: Case, method: str, dest: Path, toolchain: Toolchain | None = None) -> Path:
+    """Write the OpenFOAM case of `case` for `method` into dest (which must not exist)."""
+    record = method_record(method)
+    case.validate()
+    dest = Path(dest)
+    if dest.exists() and any(dest.iterdir()):
+        raise HarnessError(f"{dest} exists and is not empty; choose another folder or --force")
+    toolchain = toolchain or Toolchain.locate()
+    env = _environment()
+    initial_parcels = initial_parcel_groups(case) if record.lagrangian else []
+    context: dict[str, Any] = {
+        "case": case,
+        "p": case.parameters,
+        "method": method,
+        "record": record,
+        "solver": record.solver,
+        "parameter_groups": parameter_groups(case),
+        "toolchain": toolchain,
+        "initial_parcels": initial_parcels,
+    }
+    context["initial_field_text"] = initial_field_text(case)
+    dest.mkdir(parents=True, exist_ok=True)
+    for rel, src in _sources(method).items():
+        out = dest / rel
+        out.parent.mkdir(parents=True, exist_ok=True)
+        if src.name == _PER_GROUP:
+            template = env.get_template(src.relative_to(TEMPLATES).as_posix())
+            groups: list[dict[str, Any]] = initial_parcels
+            for index, group in enumerate(groups):
+                (out.parent / f"{out.name}{index}").write_text(
+                    template.render(index=index, group=group, **context)
+                )
+            continue
+        if src.suffix == ".j2":
+            template = env.get_template(src.relative_to(TEMPLATES).as_posix())
+            out.write_text(template.render(**context))
+        else:
+            shutil.copyfile(src, out)
+        if out.name in EXECUTABLE:
+            os.chmod(out, 0o755)
+    return dest

@@ -1,0 +1,243 @@
+"""`harness sweep`: both methods over a list of Reynolds numbers, run side by side up to the
+number of cores, then the method difference against Re and the Re where it crosses
+DIFFERENCE_THRESHOLD.
+
+The paper states that the concentration approach is good enough below Re of about 100; the
+sweep answers where, for a stated threshold on the area-weighted mean |C - alpha_p| at the
+end time, with an uncertainty from a grid study of that difference (relative GCI, Roache).
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import math
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from ..case.case import Case
+from ..report.blocks import Figure, Table, Text, fmt
+from ..report.figures import DPI, pyplot
+from ..report.page import Section, write_page
+from ..results.metrics import DEFINITIONS
+from .study import (
+    DIFFERENCE_METRIC,
+    DIFFERENCE_THRESHOLD,
+    GRIDS,
+    final_difference,
+    folder_name,
+    grid_study,
+    run_reynolds,
+)
+
+
+def crossing(re: np.ndarray, values: np.ndarray, threshold: float) -> float | None:
+    """The smallest Re where values first rise through threshold (log-linear between the
+    bracketing Re); None if they never do."""
+    order = np.argsort(re)
+    re, values = np.asarray(re, float)[order], np.asarray(values, float)[order]
+    if values[0] >= threshold:
+        return float(re[0]) if len(re) else None
+    for k in range(len(re) - 1):
+        a, b = values[k], values[k + 1]
+        if a < threshold <= b:
+            f = (threshold - a) / (b - a)
+            return float(math.exp(math.log(re[k]) + f * (math.log(re[k + 1]) - math.log(re[k]))))
+    return None
+
+
+@dataclass
+class SweepResult:
+    table: pd.DataFrame
+    threshold: float
+    crossover: float | None
+    crossover_range: tuple[float | None, float | None]
+    relative_uncertainty: float | None
+    uncertainty_source: str
+    failed: list[float] = field(default_factory=list)
+
+    def to_json(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["table"] = self.table.to_dict(orient="records")
+        return d
+
+
+def analyse_sweep(
+    table: pd.DataFrame,
+    threshold: float = DIFFERENCE_THRESHOLD,
+    relative_uncertainty: float | None = None,
+    source: str = "",
+) -> SweepResult:
+    ok = table.dropna(subset=[DIFFERENCE_METRIC])
+    re, d = ok.reynolds.to_numpy(), ok[DIFFERENCE_METRIC].to_numpy()
+    cross = crossing(re, d, threshold) if len(ok) else None
+    band: tuple[float | None, float | None] = (None, None)
+    if relative_uncertainty is not None and len(ok):
+        u = relative_uncertainty
+        # the upper curve crosses first (lower Re), the lower one last
+        band = (crossing(re, d * (1 + u), threshold), crossing(re, d * (1 - u), threshold))
+    failed = [float(r) for r in table.reynolds[table[DIFFERENCE_METRIC].isna()]]
+    return SweepResult(table, threshold, cross, band, relative_uncertainty, source, failed)
+
+
+def draw(result: SweepResult, path: Path) -> Path:
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    t = result.table.dropna(subset=[DIFFERENCE_METRIC]).sort_values("reynolds")
+    d = t[DIFFERENCE_METRIC].to_numpy()
+    err = d * result.relative_uncertainty if result.relative_uncertainty is not None else None
+    ax.errorbar(
+        t.reynolds,
+        d,
+        yerr=err,
+        marker="o",
+        capsize=3,
+        label="smoothed mean |C - alpha_p| at the end",
+    )
+    ax.axhline(result.threshold, color="grey", ls="--", label=f"threshold {result.threshold:g}")
+    if result.crossover is not None:
+        ax.axvline(result.crossover, color="C3", label=f"crossover Re {result.crossover:.3g}")
+        lo, hi = result.crossover_range
+        if lo is not None and hi is not None:
+            ax.axvspan(lo, hi, color="C3", alpha=0.15, label="uncertainty (grid study)")
+    ax.set_xscale("log")
+    ax.set_xlabel("Re = rho_f U w / mu_f")
+    ax.set_ylabel("method difference [-]")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)
+    return path
+
+
+def write(result: SweepResult, out_dir: Path, title: str) -> Path:
+    out_dir = Path(out_dir)
+    result.table.to_csv(out_dir / "sweep.csv", index=False)
+    (out_dir / "sweep.json").write_text(json.dumps(result.to_json(), indent=2, default=float))
+    figure = draw(result, out_dir / "sweep.png")
+    cols = [
+        "reynolds",
+        DIFFERENCE_METRIC,
+        "mean_abs_difference",
+        "bank_mean_abs_difference",
+        "suspended_mean_abs_difference",
+    ]
+    cols += [c for c in result.table.columns if c.startswith(("top_front", "bottom_front"))]
+    table = Table(
+        cols, [[fmt(r.get(c)) for c in cols] for r in result.table.to_dict(orient="records")]
+    )
+    lo, hi = result.crossover_range
+    text = (
+        f"Crossover (method difference rises through {result.threshold:g}): "
+        + (
+            f"Re = {result.crossover:.3g}"
+            if result.crossover is not None
+            else "not within the swept range"
+        )
+        + (
+            f", between Re {fmt(lo)} and {fmt(hi)} with the grid-study uncertainty "
+            f"(relative {result.relative_uncertainty:.2g}, {result.uncertainty_source})"
+            if result.relative_uncertainty is not None
+            else ""
+        )
+        + "."
+    )
+    secs = [
+        Section(
+            "Method difference against Re",
+            [
+                Text(
+                    f"{DIFFERENCE_METRIC}: {DEFINITIONS[DIFFERENCE_METRIC]}, at the last common "
+                    f"written time; threshold {result.threshold:g} (10 % of the paper's inlet "
+                    "concentration)."
+                ),
+                Text(text),
+                Figure(
+                    figure,
+                    "Method difference against Re, log scale; bars: grid-study uncertainty.",
+                    "sweep.png",
+                ),
+                table,
+            ],
+        )
+    ]
+    if result.failed:
+        secs.append(
+            Section(
+                "Runs without a comparison",
+                [
+                    Text(
+                        "Re "
+                        + ", ".join(f"{r:g}" for r in result.failed)
+                        + ": a method failed or hung; see its folder's report."
+                    )
+                ],
+            )
+        )
+    secs.append(
+        Section(
+            "Per-Re reports",
+            [Text("  ".join(f"{folder_name(r)}/index.html" for r in result.table.reynolds))],
+        )
+    )
+    return write_page(out_dir, title, secs)
+
+
+def sweep(
+    base: Case,
+    reynolds: list[float],
+    out_dir: Path,
+    quiet: bool = False,
+    watchdog: float = 300.0,
+    relative_uncertainty: float | None = None,
+    uncertainty_source: str = "",
+    threshold: float = DIFFERENCE_THRESHOLD,
+) -> tuple[SweepResult, Path]:
+    outcomes = run_reynolds(base, reynolds, out_dir, quiet, watchdog)
+    rows = []
+    for re, outcome in outcomes.items():
+        rows.append({"reynolds": re, **final_difference(outcome.run_dir)})
+    table = pd.DataFrame(rows)
+    if DIFFERENCE_METRIC not in table:
+        table[DIFFERENCE_METRIC] = np.nan
+    result = analyse_sweep(table, threshold)
+    if relative_uncertainty is None:
+        relative_uncertainty, uncertainty_source = grid_uncertainty(
+            base, result, out_dir / "grid-study", quiet, watchdog
+        )
+    elif not uncertainty_source:
+        uncertainty_source = "given"
+    if relative_uncertainty:
+        result = analyse_sweep(table, threshold, relative_uncertainty, uncertainty_source)
+    return result, write(result, out_dir, f"Reynolds sweep: {base.name}")
+
+
+def grid_uncertainty(
+    base: Case, result: SweepResult, out_dir: Path, quiet: bool, watchdog: float
+) -> tuple[float | None, str]:
+    """Relative GCI of the method difference from a three-grid study at the swept Re nearest
+    the crossover (the middle one if there is none)."""
+    ok = result.table.dropna(subset=[DIFFERENCE_METRIC])
+    if ok.empty:
+        return None, "no finished comparison"
+    res = ok.reynolds.to_numpy()
+    target = result.crossover if result.crossover is not None else float(np.median(res))
+    re = float(res[np.argmin(np.abs(np.log(res) - math.log(target)))])
+    case = copy.deepcopy(base)
+    case.set_reynolds(re)
+    study = [
+        s
+        for s in grid_study(
+            case, GRIDS["full"], case.parameters["endTime"], out_dir, quiet, watchdog
+        )
+        if s["method"] == "difference"
+    ]
+    if not study or "gci_fine" not in study[0]:
+        return None, f"grid study at Re {re:g} failed"
+    grids = ", ".join(study[0]["grids"])
+    return float(study[0]["gci_fine"]), f"GCI of a grid study at Re {re:g} ({grids})"

@@ -1,0 +1,371 @@
+"""`harness validate`: every verification check for both methods, a grid-convergence study
+of the key metrics (observed order and Roache's GCI), and the paper-reproduction table.
+Writes validation.json, index.html and report.md; a check that misses its tolerance makes the
+command exit non-zero.
+
+`--quick` runs the same sections on coarse grids and short times (inside `make test`).
+"""
+
+from __future__ import annotations
+
+import json
+import time
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .. import paper
+from ..case.case import paper_case
+from ..case.methods import CONCENTRATION, KEYS, METHODS, MPPIC
+from ..errors import HarnessError
+from ..report.blocks import Table, Text, fmt
+from ..report.page import Section, write_page
+from .study import DIFFERENCE_METRIC, GRIDS, final_difference, grid_study, run_reynolds
+from .verify import check_module
+
+END_TIME = {"full": 4.0, "quick": 1.0}
+#: Paper runs for the reproduction table (Re 10, 100, 1000).
+PAPER_RUN: dict[str, dict[str, Any]] = {
+    "full": {"end_time": 4.0, "cells": (100, 25)},
+    "quick": {"end_time": 2.0, "cells": (100, 25)},
+}
+
+
+@dataclass
+class Row:
+    section: str
+    name: str
+    measured: float | None
+    expected: float | str | None
+    rel_error: float | None
+    tolerance: float | None
+    passed: bool | None  # None: reported, not a check
+    note: str = ""
+
+
+@dataclass
+class Validation:
+    mode: str
+    rows: list[Row] = field(default_factory=list)
+    grid: list[dict[str, Any]] = field(default_factory=list)
+    runtime_s: float = 0.0
+
+    @property
+    def passed(self) -> bool:
+        return all(r.passed is not False for r in self.rows)
+
+    @property
+    def failures(self) -> list[Row]:
+        return [r for r in self.rows if r.passed is False]
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "mode": self.mode,
+            "passed": self.passed,
+            "runtime_s": self.runtime_s,
+            "checks": [r.__dict__ for r in self.rows],
+            "grid_study": self.grid,
+        }
+
+
+# ------------------------------------------------------------------ verification checks
+
+
+def check_list(mode: str) -> list[tuple[str, str, dict[str, Any]]]:
+    quick = mode == "quick"
+    c, m = CONCENTRATION.key, MPPIC.key
+    checks: list[tuple[str, str, dict[str, Any]]] = [
+        ("hele-shaw", c, {"viscosity": 1e-3}),
+        ("hele-shaw", m, {"viscosity": 1e-3}),
+        ("rest", c, {}),
+    ]
+    for mu in (1e-2,) if quick else (1e-3, 1e-2, 1e-1):
+        checks += [("settling", c, {"viscosity": mu}), ("settling", m, {"viscosity": mu})]
+    checks += [
+        ("mass", c, {"end_time": 1.0} if quick else {}),
+        ("mass", m, {"end_time": 1.0, "cells": (50, 13)} if quick else {}),
+    ]
+    if not quick:
+        checks.append(("gravity-current", c, {}))
+    checks.append(("advection", c, {"scheme": "WENO5"}))
+    return checks
+
+
+def run_checks(mode: str, workdir: Path) -> list[Row]:
+    rows: list[Row] = []
+    for name, method, kwargs in check_list(mode):
+        label = f"{name} ({method}" + "".join(f", {k}={v}" for k, v in kwargs.items()) + ")"
+        folder = workdir / f"{name}-{method}-{len(rows)}"
+        try:
+            r = check_module(name).run(method, folder, **kwargs)
+            rows.append(
+                Row(
+                    "verification",
+                    label,
+                    r.measured,
+                    r.expected,
+                    r.rel_error,
+                    r.tolerance,
+                    bool(r.passed),
+                    r.unit,
+                )
+            )
+        except Exception as exc:  # a check that cannot run is a failed check, not a crash
+            rows.append(
+                Row(
+                    "verification",
+                    label,
+                    None,
+                    None,
+                    None,
+                    None,
+                    False,
+                    f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}",
+                )
+            )
+    return rows
+
+
+# ------------------------------------------------------------------ paper reproduction
+
+
+def paper_rows(mode: str, out_dir: Path, quiet: bool, watchdog: float) -> list[Row]:
+    rows = []
+    tolerance = paper.SETTLING_TOLERANCE
+    for re, speed in paper.SETTLING_SPEED.items():
+        ours = paper.settling_speed(paper_case(re).parameters)
+        rel = abs(ours - speed) / speed
+        rows.append(
+            Row(
+                "paper",
+                f"hindered settling speed at C = {paper.SETTLING_CONCENTRATION:g}, Re {re:g} [m/s]",
+                ours,
+                speed,
+                rel,
+                tolerance,
+                rel <= tolerance,
+                "the closure both solvers use; the settling checks measure it",
+            )
+        )
+    setup = PAPER_RUN[mode]
+    base = paper_case(1000)
+    base.set("endTime", setup["end_time"])
+    base.set("writeInterval", setup["end_time"] / 4)
+    base.set("cellsX", setup["cells"][0])
+    base.set("cellsY", setup["cells"][1])
+    base.name = "paper"
+    reynolds = sorted(paper.REYNOLDS)
+    outcomes = run_reynolds(base, reynolds, out_dir, quiet, watchdog)
+    diffs = {re: final_difference(o.run_dir) for re, o in outcomes.items()}
+    case_ii = paper.CASE_II
+    t_end = setup["end_time"]
+    at = f"at {t_end:g} s" + (
+        ""
+        if np.isclose(t_end, case_ii["time"])
+        else f" (quick: the paper's values are at {case_ii['time']:g} s)"
+    )
+    measured = diffs.get(case_ii["reynolds"], {})
+    labels = {key: METHODS[key].label for key in KEYS}
+    for metric in ("top_front", "bottom_front"):
+        for label in labels.values():
+            value = measured.get(f"{metric} ({label})")
+            expected = case_ii[metric]
+            rows.append(
+                Row(
+                    "paper",
+                    f"case II {metric.replace('_', ' ')} {at}, {label} [m]",
+                    value,
+                    expected,
+                    None if value is None else abs(value - expected) / expected,
+                    None,
+                    None,
+                    "reading 1 of the paper's sentence; reported, not enforced",
+                )
+            )
+    spread = {
+        key: (
+            measured.get(f"bottom_front ({label})", np.nan)
+            - measured.get(f"top_front ({label})", np.nan)
+        )
+        for key, label in labels.items()
+    }
+    for key, label in labels.items():
+        expected = case_ii["front_spread"][key]
+        value = spread[key]
+        rows.append(
+            Row(
+                "paper",
+                f"case II bottom - top front {at}, {label} [m]",
+                None if np.isnan(value) else value,
+                expected,
+                None if np.isnan(value) else abs(value - expected) / expected,
+                None,
+                None,
+                "reading 2 of the paper's sentence; reported, not enforced",
+            )
+        )
+    c, m = CONCENTRATION.key, MPPIC.key
+    rows.append(
+        Row(
+            "paper",
+            "case II: gravity convection stronger in the concentration "
+            "method (front spread larger)",
+            spread[c] - spread[m],
+            "> 0",
+            None,
+            None,
+            bool(spread[c] > spread[m]),
+            "the paper's qualitative statement",
+        )
+    )
+    d = [diffs.get(re, {}).get(DIFFERENCE_METRIC, np.nan) for re in reynolds]
+    raw = [diffs.get(re, {}).get("mean_abs_difference", np.nan) for re in reynolds]
+    rows.append(
+        Row(
+            "paper",
+            "method difference ordered " + " < ".join(f"Re {re:g}" for re in reynolds),
+            None,
+            "increasing",
+            None,
+            None,
+            bool(np.all(np.diff(d) > 0)),
+            "smoothed mean |C - alpha_p| "
+            + ", ".join(f"Re {re:g}: {v:.4g}" for re, v in zip(reynolds, d, strict=True))
+            + "; raw "
+            + ", ".join(f"{v:.4g}" for v in raw),
+        )
+    )
+    return rows
+
+
+# ------------------------------------------------------------------ report
+
+
+def write(v: Validation, out_dir: Path) -> Path:
+    (out_dir / "validation.json").write_text(json.dumps(v.to_json(), indent=2, default=float))
+
+    def mark(r: Row) -> str:
+        return "report" if r.passed is None else ("PASS" if r.passed else "FAIL")
+
+    secs = []
+    for section, title in (
+        ("verification", "Verification checks"),
+        ("paper", "Paper reproduction (Zeng & Li 2020)"),
+    ):
+        rows = [r for r in v.rows if r.section == section]
+        secs.append(
+            Section(
+                title,
+                [
+                    Table(
+                        [
+                            "result",
+                            "check",
+                            "measured",
+                            "expected",
+                            "rel. error",
+                            "tolerance",
+                            "note",
+                        ],
+                        [
+                            [
+                                mark(r),
+                                r.name,
+                                fmt(r.measured),
+                                fmt(r.expected),
+                                fmt(r.rel_error),
+                                fmt(r.tolerance),
+                                r.note,
+                            ]
+                            for r in rows
+                        ],
+                    )
+                ],
+            )
+        )
+    grid_rows = [
+        [
+            g["method"],
+            g["metric"],
+            ", ".join(fmt(x) for x in g.get("values", [])),
+            fmt(g.get("observed_order")),
+            fmt(g.get("order_used")),
+            fmt(g.get("safety_factor")),
+            fmt(g.get("gci_fine")),
+            g.get("note", ""),
+        ]
+        for g in v.grid
+    ]
+    secs.append(
+        Section(
+            "Grid convergence",
+            [
+                Text(
+                    "Three grids refined by a constant ratio (fine, medium, coarse), values at the "
+                    "end time. GCI (Roache): Fs |f2 - f1| / |f1| / (r^p - 1), Fs = 1.25 with the "
+                    "observed order p when it is credible, otherwise the formal order with Fs = 3."
+                ),
+                Table(
+                    [
+                        "method",
+                        "metric",
+                        "values (fine, medium, coarse)",
+                        "observed p",
+                        "p used",
+                        "Fs",
+                        "GCI (fine)",
+                        "note",
+                    ],
+                    grid_rows,
+                ),
+            ],
+        )
+    )
+    status = "PASSED" if v.passed else f"FAILED ({len(v.failures)} checks)"
+    return write_page(
+        out_dir,
+        f"Validation ({v.mode}): {status}",
+        secs,
+        f"Runtime {v.runtime_s:.0f} s; created {time.strftime('%Y-%m-%dT%H:%M:%S')}.",
+    )
+
+
+def validate(
+    out_dir: Path, quick: bool = False, quiet: bool = True, watchdog: float = 300.0
+) -> tuple[Validation, Path]:
+    mode = "quick" if quick else "full"
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    start = time.monotonic()
+    v = Validation(mode)
+    v.rows += run_checks(mode, out_dir / "checks")
+    base = paper_case(1000)
+    base.name = "grid"
+    try:
+        v.grid = grid_study(
+            base, GRIDS[mode], END_TIME[mode], out_dir / "grid-study", quiet, watchdog
+        )
+    except HarnessError as exc:
+        v.rows.append(Row("grid", "grid study", None, None, None, None, False, str(exc)))
+    try:
+        v.rows += paper_rows(mode, out_dir / "paper", quiet, watchdog)
+    except HarnessError as exc:
+        v.rows.append(Row("paper", "paper runs", None, None, None, None, False, str(exc)))
+    except Exception:
+        v.rows.append(
+            Row(
+                "paper",
+                "paper runs",
+                None,
+                None,
+                None,
+                None,
+                False,
+                traceback.format_exc().splitlines()[-1],
+            )
+        )
+    v.runtime_s = time.monotonic() - start
+    return v, write(v, out_dir)

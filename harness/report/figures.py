@@ -1,0 +1,232 @@
+"""The figures of a run report, drawn from a results folder alone (results.store), and
+the matplotlib set-up every report figure uses."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..results.store import Results
+from .blocks import fmt
+
+DPI = 110
+#: The paper's Figures 3-5 show t = 1, 2, 3, 4 s.
+PAPER_TIMES = (1.0, 2.0, 3.0, 4.0)
+#: name -> caption of every figure of a run report, in page order.
+CAPTIONS = {
+    "fields": "Particle volume fraction, one row per method, columns nearest t = 1, 2, 3, 4 s "
+    "(blue: fluid, white: suspension, red: bank), as the paper's Figures 3-5.",
+    "difference": "Difference of the two methods' fractions at common times.",
+    "fronts": "Slurry fronts against time: solid = top front, dashed = bottom front.",
+    "bank_profile": "Bank height along the slot at each method's final time.",
+}
+
+
+def target_times(last: float) -> list[float]:
+    """t = 1, 2, 3, 4 s like the paper; a run that ends earlier gets 4 evenly spaced times
+    ending at its last written time."""
+    if last >= PAPER_TIMES[-1] * (1 - 1e-6):
+        return list(PAPER_TIMES)
+    return [last * k / 4 for k in (1, 2, 3, 4)]
+
+
+def nearest_times(names: list[str], targets: list[float]) -> list[str]:
+    """The written time name nearest to each target, never t = 0 (the initial field)."""
+    usable = [n for n in names if float(n) > 0] or list(names)
+    return [min(usable, key=lambda n: abs(float(n) - t)) for t in targets]
+
+
+def panel_times(fields: dict[str, dict[str, np.ndarray]]) -> dict[str, list[str]]:
+    if not fields:
+        return {}
+    last = max(float(t) for times in fields.values() for t in times)
+    targets = target_times(last)
+    return {lb: nearest_times(list(times), targets) for lb, times in fields.items()}
+
+
+def common_panel_times(fields: dict[str, dict[str, np.ndarray]], a: str, b: str) -> list[str]:
+    common = [t for t in fields[a] if t in fields[b]]
+    if not common:
+        return []
+    return nearest_times(common, target_times(max(float(t) for t in common)))
+
+
+def pyplot() -> Any:
+    """matplotlib's pyplot drawing into files only (no display)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _colour(res: Results, label: str) -> Any:
+    # one colour per label, the same in every figure
+    plt = pyplot()
+    return plt.get_cmap("tab10")(res.labels.index(label) % 10)
+
+
+def _extent(res: Results, shape: tuple[int, int]) -> list[float]:
+    length = float(res.grid.get("length", shape[1]))
+    height = float(res.grid.get("height", shape[0]))
+    return [0.0, length, 0.0, height]
+
+
+def _panel_grid(nrows: int, ncols: int) -> tuple[Any, Any, Any]:
+    """A figure of nrows x ncols slot panels (the slot is 4:1) with room for one colour bar."""
+    plt = pyplot()
+    fig, axes = plt.subplots(
+        nrows,
+        ncols,
+        figsize=(3.4 * ncols + 1.0, 0.75 + 1.05 * nrows),
+        squeeze=False,
+        layout="constrained",
+        sharex=True,
+        sharey=True,
+    )
+    return plt, fig, axes
+
+
+def _label_panel_axes(axes: Any) -> None:
+    for ax in axes[-1, :]:
+        ax.set_xlabel("x [m]")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("y [m]")
+
+
+def save(plt: Any, fig: Any, path: Path) -> Path:
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)
+    return path
+
+
+def draw_fields(res: Results, path: Path) -> Path | None:
+    """Figures 3-5 of the paper: one row per finished label, columns t ~ 1, 2, 3, 4 s."""
+    times = panel_times(res.fields)
+    if not times:
+        return None
+    cp = res.close_packing
+    plt, fig, axes = _panel_grid(len(times), 4)
+    for row, (label, names) in enumerate(times.items()):
+        for col, name in enumerate(names):
+            ax = axes[row, col]
+            c = res.fields[label][name]
+            # RdBu_r from 0 to close packing is white at cp/2: blue fluid, red bank, as the paper
+            im = ax.imshow(
+                c,
+                origin="lower",
+                extent=_extent(res, c.shape),
+                cmap="RdBu_r",
+                vmin=0.0,
+                vmax=cp,
+                interpolation="nearest",
+                aspect="equal",
+            )
+            ax.set_title(f"{label}, t = {name} s", fontsize=10)
+    _label_panel_axes(axes)
+    fig.colorbar(im, ax=axes, label="particle volume fraction", shrink=0.9)
+    return save(plt, fig, path)
+
+
+def draw_difference(res: Results, path: Path) -> Path | None:
+    """(first label - second label) at common written times; only with two finished labels."""
+    if len(res.fields) != 2:
+        return None
+    a, b = res.fields
+    names = common_panel_times(res.fields, a, b)
+    names = [n for n in names if res.fields[a][n].shape == res.fields[b][n].shape]
+    if not names:
+        return None
+    cp = res.close_packing
+    plt, fig, axes = _panel_grid(1, len(names))
+    for col, name in enumerate(names):
+        d = res.fields[a][name] - res.fields[b][name]
+        ax = axes[0, col]
+        im = ax.imshow(
+            d,
+            origin="lower",
+            extent=_extent(res, d.shape),
+            cmap="PuOr_r",
+            vmin=-cp,
+            vmax=cp,
+            interpolation="nearest",
+            aspect="equal",
+        )
+        ax.set_title(f"{a} − {b}, t = {name} s", fontsize=10)
+    _label_panel_axes(axes)
+    fig.colorbar(im, ax=axes, label="fraction difference", shrink=0.9)
+    return save(plt, fig, path)
+
+
+def draw_fronts(res: Results, path: Path) -> Path | None:
+    """Top (solid) and bottom (dashed) slurry fronts against time, one colour per label."""
+    series = [(lb, res.rows_for(res.metrics, lb)) for lb in res.labels]
+    series = [(lb, df) for lb, df in series if not df.empty]
+    if not series:
+        return None
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(7, 4), layout="constrained")
+    for label, df in series:
+        colour = _colour(res, label)
+        ax.plot(df["time"], df["top_front"], "-", color=colour, label=f"{label}, top")
+        ax.plot(df["time"], df["bottom_front"], "--", color=colour, label=f"{label}, bottom")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("front position x [m]")
+    ax.set_ylim(0, float(res.grid.get("length", ax.get_ylim()[1])) * 1.02)
+    ax.set_xlim(left=0)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    return save(plt, fig, path)
+
+
+def draw_bank_profile(res: Results, path: Path) -> Path | None:
+    """Bank height against x at each label's final time."""
+    series = [(lb, res.rows_for(res.bank_profile, lb)) for lb in res.labels]
+    series = [(lb, df.sort_values("x")) for lb, df in series if not df.empty]
+    if not series:
+        return None
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(8, 3.2), layout="constrained")
+    for label, df in series:
+        # heights are per cell column: steps show the cells, not a smoothed line
+        ax.plot(
+            df["x"],
+            df["height"],
+            "-",
+            drawstyle="steps-mid",
+            color=_colour(res, label),
+            label=f"{label}{_final_time_suffix(res, label)}",
+        )
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("bank height [m]")
+    if "length" in res.grid:
+        ax.set_xlim(0, float(res.grid["length"]))
+    top = max(float(df["height"].max()) for _, df in series)
+    ax.set_ylim(0, max(top * 1.15, 1e-3) if not math.isnan(top) else 1.0)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    return save(plt, fig, path)
+
+
+def _final_time_suffix(res: Results, label: str) -> str:
+    df = res.rows_for(res.metrics, label)
+    return f", t = {fmt(df['time'].iloc[-1])} s" if not df.empty else ""
+
+
+def draw_figures(res: Results, figures: Path) -> dict[str, Path]:
+    figures.mkdir(parents=True, exist_ok=True)
+    for name in CAPTIONS:
+        # a rebuild must not keep a figure that no longer applies (e.g. a stale difference map)
+        (figures / f"{name}.png").unlink(missing_ok=True)
+    drawers = {
+        "fields": draw_fields,
+        "difference": draw_difference,
+        "fronts": draw_fronts,
+        "bank_profile": draw_bank_profile,
+    }
+    drawn = {name: drawers[name](res, figures / f"{name}.png") for name in CAPTIONS}
+    return {name: p for name, p in drawn.items() if p is not None}

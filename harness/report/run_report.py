@@ -1,0 +1,187 @@
+"""The report of a run (or of `harness compare`), built from its results folder alone: no
+OpenFOAM, no re-running. out_dir/figures/*.png, out_dir/report.md (figures linked) and
+out_dir/index.html (figures embedded, so the one file can be moved and opened from disk).
+
+A label that failed or hung is in summary.json only: its message and log tail go at the top
+of the report, and every figure and table is drawn from the labels that have data.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from ..results.store import Results, load_results
+from .blocks import Block, Definitions, Failure, Figure, Note, Table, Text, fmt
+from .figures import CAPTIONS, draw_figures
+from .page import Section, write_page
+
+#: metrics.csv column -> (pretty name, unit); the unit goes into the table header.
+METRIC_COLUMNS = {
+    "top_front": ("top front", "m"),
+    "bottom_front": ("bottom front", "m"),
+    "bank_area": ("bank area", "m²"),
+    "bank_height_max": ("bank height, max", "m"),
+    "bank_height_mean": ("bank height, mean", "m"),
+    "bank_upstream_slope": ("bank upstream slope dh/dx", "-"),
+    "bank_downstream_slope": ("bank downstream slope dh/dx", "-"),
+    "suspended_area": ("suspended area", "m²"),
+    "max_fraction": ("largest particle fraction", "-"),
+    "inventory": ("inventory", "m³"),
+    "injected": ("injected", "m³"),
+    "balance_error": ("balance error", "-"),
+}
+DIFFERENCE_COLUMNS = {
+    "mean_abs_difference": ("mean |A - B|, whole slot", "-"),
+    "bank_mean_abs_difference": ("mean |A - B|, bank cells", "-"),
+    "suspended_mean_abs_difference": ("mean |A - B|, suspended cells", "-"),
+    "smoothed_mean_abs_difference": ("mean |A - B|, 3 x 3-averaged fields", "-"),
+}
+
+
+def metrics_table(res: Results) -> Table | None:
+    """The final-time row per label, one metric per line so the labels sit side by side."""
+    finals = {
+        lb: res.rows_for(res.metrics, lb).iloc[-1]
+        for lb in res.labels
+        if not res.rows_for(res.metrics, lb).empty
+    }
+    if not finals:
+        return None
+    rows = [["t [s]"] + [fmt(r["time"]) for r in finals.values()]]
+    for col, (name, unit) in METRIC_COLUMNS.items():
+        rows.append([f"{name} [{unit}]"] + [fmt(r.get(col)) for r in finals.values()])
+    return Table(["quantity [unit]"] + list(finals), rows)
+
+
+def difference_table(res: Results) -> Table | None:
+    if res.difference.empty:
+        return None
+    last = res.difference.sort_values("time").iloc[-1]
+    header = ["t [s]"] + [f"{name} [{unit}]" for name, unit in DIFFERENCE_COLUMNS.values()]
+    return Table(header, [[fmt(last["time"])] + [fmt(last.get(c)) for c in DIFFERENCE_COLUMNS]])
+
+
+def paper_table(res: Results) -> Table | None:
+    entries = res.summary.get("paper") or []
+    if not entries:
+        return None
+    labels = res.labels
+    header = ["quantity", "unit", "paper"] + [f"ours: {lb}" for lb in labels]
+    rows = [
+        [str(e.get("quantity", "")), str(e.get("unit", "")), fmt(e.get("paper"))]
+        + [fmt((e.get("ours") or {}).get(lb)) for lb in labels]
+        for e in entries
+    ]
+    return Table(header, rows)
+
+
+def cases_table(res: Results) -> Table:
+    header = ["label", "method", "solver", "status", "runtime [s]", "parcels", "case folder"]
+    rows = []
+    for lb in res.labels:
+        c = res.case(lb)
+        rows.append(
+            [
+                lb,
+                str(c.get("method", "")),
+                str(c.get("solver", "")),
+                str(c.get("status", "")),
+                fmt(c.get("runtime_s")),
+                fmt(c.get("parcels")),
+                str(c.get("case_dir", "")),
+            ]
+        )
+    return Table(header, rows)
+
+
+def mapping_table(mapping: dict[str, Any], key: str) -> Table | None:
+    if not mapping:
+        return None
+    return Table([key, "value"], [[str(k), fmt(v)] for k, v in mapping.items()])
+
+
+def failures(res: Results) -> list[Failure]:
+    out = []
+    for lb in res.labels:
+        c = res.case(lb)
+        if c.get("status", "ok") != "ok":
+            out.append(
+                Failure(
+                    lb,
+                    str(c.get("status", "")),
+                    str(c.get("message", "")),
+                    str(c.get("case_dir", "")),
+                    tuple(str(x) for x in c.get("log_tail") or []),
+                )
+            )
+    return out
+
+
+def sections(res: Results, figures: dict[str, Path]) -> list[Section]:
+    def figure(name: str) -> Figure:
+        return Figure(figures[name], CAPTIONS[name], f"figures/{name}.png")
+
+    out: list[Section] = []
+    failed = failures(res)
+    if failed:
+        out.append(Section("Methods that did not finish", list(failed)))
+
+    missing = [lb for lb in res.labels if lb not in res.fields]
+    field_blocks: list[Block] = [figure(n) for n in ("fields", "difference") if n in figures]
+    if missing:
+        field_blocks.append(Note("No fields for: " + ", ".join(missing) + "."))
+    if len(res.labels) == 2 and "difference" not in figures:
+        field_blocks.append(Note("No difference map: it needs both methods finished."))
+    out.append(Section("Fields", field_blocks))
+    out.append(
+        Section(
+            "Fronts and bank",
+            [figure(n) for n in ("fronts", "bank_profile") if n in figures]
+            or [Note("No metrics to plot.")],
+        )
+    )
+
+    blocks: list[Block] = []
+    for table, intro in (
+        (metrics_table(res), "Final-time metrics per method:"),
+        (difference_table(res), "Difference between the methods at the final common time:"),
+    ):
+        if table is not None:
+            blocks += [Text(intro), table]
+    if not blocks:
+        blocks.append(Note("No metrics (no method finished)."))
+    if res.summary.get("definitions"):
+        blocks.append(Definitions(dict(res.summary["definitions"])))
+    out.append(Section("Metrics", blocks))
+
+    paper = paper_table(res)
+    out.append(
+        Section(
+            "Paper comparison",
+            [paper] if paper else [Note("The paper gives no numbers for this case.")],
+        )
+    )
+
+    meta: list[Block] = [cases_table(res)]
+    for title, mapping, key in (
+        ("Parameters (SI)", res.summary.get("parameters"), "parameter"),
+        ("Grid", res.grid, "grid"),
+        ("Versions", res.summary.get("versions"), "software"),
+    ):
+        table = mapping_table(mapping or {}, key)
+        if table is not None:
+            meta += [Text(title + ":"), table]
+    out.append(Section("Run metadata", meta))
+    return out
+
+
+def build_report(out_dir: Path) -> Path:
+    """Build out_dir/index.html, out_dir/report.md and out_dir/figures/*.png from
+    out_dir/results/; return the path of index.html."""
+    out_dir = Path(out_dir)
+    res = load_results(out_dir / "results")
+    figures = draw_figures(res, out_dir / "figures")
+    title = str(res.summary.get("title", "proppant transport report"))
+    subtitle = f"Created {res.summary.get('created', '')}; methods: {', '.join(res.labels)}."
+    return write_page(out_dir, title, sections(res, figures), subtitle)

@@ -1,0 +1,122 @@
+"""One finished (or failed) case read back from its folder: its method, parameters, grid,
+every written particle-fraction field and the solver's balance."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+from foamlib import FoamFile
+
+from ..case.methods import Method, by_solver
+from ..errors import HarnessError
+from . import metrics
+from .fields import Grid, parameters, read_balance, read_field, read_grid, time_names
+
+
+@dataclass
+class CaseData:
+    label: str
+    case_dir: Path
+    method: Method
+    status: str = "ok"
+    message: str = ""
+    log_tail: list[str] = field(default_factory=list)
+    runtime_s: float | None = None
+    grid: Grid | None = None
+    params: dict[str, Any] = field(default_factory=dict)
+    fractions: dict[str, np.ndarray] = field(default_factory=dict)  # time name -> (ny, nx)
+    aperture: np.ndarray | float = 0.0  # w per cell [m]; constant in time
+    balance: pd.DataFrame | None = None
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "ok" and bool(self.fractions)
+
+    @property
+    def times(self) -> list[str]:
+        return list(self.fractions)
+
+    @property
+    def close_packing(self) -> float:
+        return float(self.params["closePacking"])
+
+    @property
+    def threshold(self) -> float:
+        return metrics.slurry_threshold(
+            float(self.params.get("inletConcentration", 0.0)),
+            float(self.params.get("initialConcentration", 0.0)),
+        )
+
+    @property
+    def parcels(self) -> int | None:
+        column = self.method.balance.parcels
+        if column is None or self.balance is None or self.balance.empty:
+            return None
+        return int(self.balance[column].iloc[-1])
+
+    def require_grid(self) -> Grid:
+        if self.grid is None:
+            raise HarnessError(f"{self.case_dir}: no grid read")
+        return self.grid
+
+
+def method_of(case_dir: Path) -> Method:
+    control = Path(case_dir) / "system" / "controlDict"
+    if not control.is_file():
+        raise HarnessError(f"{control} not found: not an OpenFOAM case folder")
+    return by_solver(str(FoamFile(control)["application"]))
+
+
+def _plain(value: Any) -> Any:
+    """A dictionary value as JSON-ready Python (vectors as lists)."""
+    if isinstance(value, (bool, int, float, str)):
+        return value
+    if hasattr(value, "tolist"):
+        return value.tolist()
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    return str(value)
+
+
+def load(
+    case_dir: Path,
+    label: str | None = None,
+    status: str = "ok",
+    message: str = "",
+    log_tail: list[str] | None = None,
+    runtime_s: float | None = None,
+) -> CaseData:
+    """Read a case's written particle fractions (all times after 0) and its balance."""
+    case_dir = Path(case_dir)
+    method = method_of(case_dir)
+    data = CaseData(
+        label or method.label, case_dir, method, status, message, list(log_tail or []), runtime_s
+    )
+    data.params = {k: _plain(v) for k, v in dict(parameters(case_dir)).items()}
+    grid = data.grid = read_grid(case_dir)
+    if status != "ok":
+        return data
+    name = method.fraction_field
+    for t in time_names(case_dir):
+        if float(t) <= 0 or not (case_dir / t / name).is_file():
+            continue
+        data.fractions[t] = read_field(case_dir, t, name, grid)
+    if not data.fractions:
+        data.status, data.message = "failed", f"no {name} field written in {case_dir}"
+        return data
+    # The concentration solver writes its aperture field (it may vary along the slot).
+    last = data.times[-1]
+    data.aperture = (
+        read_field(case_dir, last, "aperture", grid)
+        if (case_dir / last / "aperture").is_file()
+        else grid.aperture
+    )
+    try:
+        data.balance = read_balance(case_dir)
+    except HarnessError:
+        data.balance = None
+    return data

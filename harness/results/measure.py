@@ -1,0 +1,68 @@
+"""Measure loaded cases with the same code for both methods: the metrics of every written
+time, the solver's own balance at that time, and the difference between two cases."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from ..errors import HarnessError
+from . import metrics
+from .casedata import CaseData
+
+
+def balance_at(data: CaseData, t: float) -> tuple[float, float]:
+    """(injected particle volume [m3], relative balance error) at time t, from the
+    solver's balance file (its columns named by the case's Method)."""
+    b = data.balance
+    if b is None or b.empty:
+        return float("nan"), float("nan")
+    columns = data.method.balance
+    row = b.iloc[int(np.argmin(np.abs(b["time"].to_numpy() - t)))]
+    # kg -> m3 of particles for the MP-PIC mass balance
+    density = float(data.params["rhoParticle"]) if columns.unit == "kg" else 1.0
+    injected = float(row[columns.injected]) / density
+    if injected <= 0:
+        return injected, float("nan")
+    return injected, float(row[columns.error]) / float(row[columns.injected])
+
+
+def measure_case(data: CaseData) -> pd.DataFrame:
+    """One row per written time: every metric of metrics.measure, injected, balance error."""
+    grid = data.require_grid()
+    rows = []
+    for t, c in data.fractions.items():
+        row: dict[str, object] = {"label": data.label, "time": float(t)}
+        row.update(metrics.measure(c, grid, data.close_packing, data.threshold, data.aperture))
+        row["injected"], row["balance_error"] = balance_at(data, float(t))
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def difference_table(a: CaseData, b: CaseData) -> pd.DataFrame:
+    """metrics.difference at every time both cases wrote."""
+    if a.grid != b.grid:
+        ga, gb = a.require_grid(), b.require_grid()
+        raise HarnessError(
+            f"{a.label} ({ga.nx} x {ga.ny}) and {b.label} "
+            f"({gb.nx} x {gb.ny}) are on different grids"
+        )
+    rows = []
+    for t in a.times:
+        match = [u for u in b.times if np.isclose(float(u), float(t))]
+        if match:
+            rows.append(
+                {
+                    "time": float(t),
+                    **metrics.difference(
+                        a.fractions[t], b.fractions[match[0]], a.close_packing, a.threshold
+                    ),
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def final_row(table: pd.DataFrame, label: str) -> pd.Series | None:
+    """The last written time's metrics of one label."""
+    rows = table[table["label"] == label] if "label" in table else table.iloc[0:0]
+    return None if rows.empty else rows.sort_values("time").iloc[-1]

@@ -1,0 +1,184 @@
+"""Measurements on fields: pure functions of arrays on the structured (ny, nx) grid, the same
+code for both methods. Row 0 of an array is the bottom of the slot, column 0 the inlet.
+
+Definitions (the report quotes DEFINITIONS):
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .fields import Grid
+
+#: A cell is in the sandbank at BANK_FRACTION of close packing or more.
+BANK_FRACTION = 0.9
+#: A cell holds slurry at SLURRY_FRACTION of the inlet concentration or more.
+SLURRY_FRACTION = 0.5
+#: The top and bottom fronts are averaged over this fraction of the slot height (>= 1 row).
+FRONT_BAND = 0.1
+#: A bank face is fitted where the column height lies in this range of the crest height.
+FACE_RANGE = (0.1, 0.9)
+#: Half-width (cells) of the box average behind the smoothed difference: MP-PIC's cell
+#: fraction carries parcel noise (relative 1/sqrt(parcels per cell), about 0.3 at 10), which
+#: alone makes mean |C - alpha_p| about 0.02 where the methods agree (Re 10); a 3 x 3 average
+#: cuts that floor to about 0.008.
+SMOOTHING_HALF_WIDTH = 1
+
+DEFINITIONS = {
+    "slurry": f"cells with particle fraction >= {SLURRY_FRACTION} x the inlet concentration",
+    "bank": f"cells with particle fraction >= {BANK_FRACTION} x close packing",
+    "suspended": "slurry cells that are not bank cells",
+    "top_front": f"x [m] of the downstream edge of the slurry (threshold crossing, linear "
+    f"between cells), averaged over the rows in the top {FRONT_BAND:.0%} of the slot",
+    "bottom_front": f"the same over the rows in the bottom {FRONT_BAND:.0%} (bank cells count "
+    f"as slurry)",
+    "bank_height": "bank cells in a column times the cell height [m] (area-equivalent)",
+    "bank_area": "area of the bank cells [m2]",
+    "bank_upstream_slope": f"dh/dx of a straight-line fit to the bank height upstream of its "
+    f"crest, where h is {FACE_RANGE[0]:.0%}-{FACE_RANGE[1]:.0%} of the crest",
+    "bank_downstream_slope": "the same downstream of the crest (negative: the height falls)",
+    "suspended_area": "area of the suspended cells [m2]",
+    "max_fraction": "the largest particle fraction of a cell",
+    "inventory": "particle volume in the slot, sum of fraction x aperture x cell area [m3]",
+    "injected": "particle volume that entered through the inlet, from the solver's balance [m3]",
+    "balance_error": "(inventory + particle volume that left - injected) / injected, from the "
+    "solver's own balance",
+    "mean_abs_difference": "area-weighted mean |fraction A - fraction B| over the whole slot",
+    "bank_mean_abs_difference": "the same over the cells that either method has in its bank",
+    "suspended_mean_abs_difference": "the same over the cells that either method has suspended",
+    "smoothed_mean_abs_difference": f"mean |A - B| of the two fields each averaged over "
+    f"{2 * SMOOTHING_HALF_WIDTH + 1} x "
+    f"{2 * SMOOTHING_HALF_WIDTH + 1} cells (edges replicated): "
+    f"the difference without most of the MP-PIC parcel noise",
+}
+__doc__ += "\n".join(f"- {k}: {v}" for k, v in DEFINITIONS.items())
+
+
+def slurry_threshold(inlet_concentration: float, initial_concentration: float = 0.0) -> float:
+    reference = inlet_concentration if inlet_concentration > 0 else initial_concentration
+    return SLURRY_FRACTION * reference if reference > 0 else 1e-3
+
+
+def bank_mask(c: np.ndarray, close_packing: float) -> np.ndarray:
+    return c >= BANK_FRACTION * close_packing
+
+
+def slurry_mask(c: np.ndarray, threshold: float) -> np.ndarray:
+    return c >= threshold
+
+
+def suspended_mask(c: np.ndarray, threshold: float, close_packing: float) -> np.ndarray:
+    return slurry_mask(c, threshold) & ~bank_mask(c, close_packing)
+
+
+def bank_height_profile(c: np.ndarray, grid: Grid, close_packing: float) -> np.ndarray:
+    """Bank height [m] of each column (x)."""
+    return bank_mask(c, close_packing).sum(axis=0) * grid.dy
+
+
+def inventory(c: np.ndarray, grid: Grid, aperture: np.ndarray | float | None = None) -> float:
+    w = grid.aperture if aperture is None else aperture
+    return float(np.sum(c * w) * grid.cell_area)
+
+
+def row_front(row: np.ndarray, grid: Grid, threshold: float) -> float:
+    """x [m] where a row's fraction last falls below threshold going downstream; 0 if the
+    row holds no slurry, the slot length if the slurry reaches the outlet."""
+    above = np.flatnonzero(row >= threshold)
+    if above.size == 0:
+        return 0.0
+    i = int(above[-1])
+    if i == grid.nx - 1:
+        return grid.length
+    c0, c1 = row[i], row[i + 1]
+    return float(grid.x[i] + grid.dx * (c0 - threshold) / (c0 - c1))
+
+
+def band_rows(grid: Grid, where: str) -> np.ndarray:
+    n = max(1, round(FRONT_BAND * grid.ny))
+    return np.arange(grid.ny - n, grid.ny) if where == "top" else np.arange(n)
+
+
+def front(c: np.ndarray, grid: Grid, threshold: float, where: str) -> float:
+    """Mean slurry-front position [m] over the top or bottom band of rows."""
+    return float(np.mean([row_front(c[j], grid, threshold) for j in band_rows(grid, where)]))
+
+
+def bank_slopes(height: np.ndarray, grid: Grid) -> tuple[float, float]:
+    """(upstream, downstream) dh/dx of the bank faces; NaN where a face has < 2 points."""
+    crest = float(height.max())
+    if crest <= 0:
+        return float("nan"), float("nan")
+    k = int(np.argmax(height))
+    lo, hi = FACE_RANGE[0] * crest, FACE_RANGE[1] * crest
+    on_face = (height >= lo) & (height <= hi)
+
+    def fit(sel: np.ndarray) -> float:
+        idx = np.flatnonzero(sel)
+        if idx.size < 2:
+            return float("nan")
+        return float(np.polyfit(grid.x[idx], height[idx], 1)[0])
+
+    cols = np.arange(grid.nx)
+    return fit(on_face & (cols < k)), fit(on_face & (cols > k))
+
+
+def measure(
+    c: np.ndarray,
+    grid: Grid,
+    close_packing: float,
+    threshold: float,
+    aperture: np.ndarray | float | None = None,
+) -> dict[str, float]:
+    """Every per-time metric of one field."""
+    height = bank_height_profile(c, grid, close_packing)
+    up, down = bank_slopes(height, grid)
+    return {
+        "top_front": front(c, grid, threshold, "top"),
+        "bottom_front": front(c, grid, threshold, "bottom"),
+        "bank_area": float(bank_mask(c, close_packing).sum() * grid.cell_area),
+        "bank_height_max": float(height.max()),
+        "bank_height_mean": float(height.mean()),
+        "bank_upstream_slope": up,
+        "bank_downstream_slope": down,
+        "suspended_area": float(suspended_mask(c, threshold, close_packing).sum() * grid.cell_area),
+        "max_fraction": float(c.max()),
+        "inventory": inventory(c, grid, aperture),
+    }
+
+
+def box_average(c: np.ndarray, half_width: int = SMOOTHING_HALF_WIDTH) -> np.ndarray:
+    """Mean over the (2k+1) x (2k+1) cells around each cell, edge cells replicated."""
+    k = half_width
+    if k <= 0:
+        return c
+    padded = np.pad(c, k, mode="edge")
+    n = 2 * k + 1
+    total = np.zeros_like(c, dtype=float)
+    for i in range(n):
+        for j in range(n):
+            total += padded[i : i + c.shape[0], j : j + c.shape[1]]
+    return total / n**2
+
+
+def difference(
+    a: np.ndarray, b: np.ndarray, close_packing: float, threshold: float
+) -> dict[str, float]:
+    """Area-weighted mean |a - b| over the slot, the bank cells and the suspended cells
+    (a cell counts when either field has it in the mask); NaN for an empty mask."""
+    diff = np.abs(a - b)
+
+    def mean_over(mask: np.ndarray) -> float:
+        return float(diff[mask].mean()) if mask.any() else float("nan")
+
+    return {
+        "mean_abs_difference": float(diff.mean()),
+        "bank_mean_abs_difference": mean_over(
+            bank_mask(a, close_packing) | bank_mask(b, close_packing)
+        ),
+        "suspended_mean_abs_difference": mean_over(
+            suspended_mask(a, threshold, close_packing)
+            | suspended_mask(b, threshold, close_packing)
+        ),
+        "smoothed_mean_abs_difference": float(np.abs(box_average(a) - box_average(b)).mean()),
+    }

@@ -1,0 +1,202 @@
+"""The results folder of a comparison, written once and read back by the report:
+
+out_dir/results/
+  summary.json       labels, per-case status and metadata, parameters, grid, versions,
+                     metric definitions, the paper's numbers beside ours
+  metrics.csv        one row per label and written time (results.measure)
+  difference.csv     two finished cases: metrics.difference at their common times
+  bank_profile.csv   the bank height along the slot at each label's final time
+  fields.npz         the particle fraction of every label and time, keyed "label@time"
+"""
+
+from __future__ import annotations
+
+import json
+import platform
+import time as clock
+from dataclasses import dataclass, field
+from importlib import metadata as importlib_metadata
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from .. import paper
+from ..errors import HarnessError
+from ..toolchain import Toolchain
+from . import metrics
+from .casedata import CaseData
+from .measure import difference_table, measure_case
+
+
+def versions() -> dict[str, str]:
+    try:
+        harness_version = importlib_metadata.version("proppant-harness")
+    except importlib_metadata.PackageNotFoundError:
+        harness_version = "unknown"
+    return {
+        "openfoam": Toolchain.locate().version(),
+        "harness": harness_version,
+        "python": platform.python_version(),
+    }
+
+
+def _json_default(value: Any) -> Any:
+    if isinstance(value, (np.floating, np.integer)):
+        return value.item()
+    if isinstance(value, Path):
+        return str(value)
+    raise TypeError(f"not JSON serialisable: {type(value).__name__}")
+
+
+def write_results(cases: list[CaseData], out_dir: Path, title: str) -> pd.DataFrame:
+    """Measure, compare and write out_dir/results/; returns the metrics table written."""
+    if not cases:
+        raise HarnessError("nothing to compare")
+    labels = [c.label for c in cases]
+    if len(set(labels)) != len(labels):
+        raise HarnessError(f"labels must differ: {labels}")
+    results = Path(out_dir) / "results"
+    results.mkdir(parents=True, exist_ok=True)
+    finished = [c for c in cases if c.ok]
+
+    table = (
+        pd.concat([measure_case(c) for c in finished], ignore_index=True)
+        if finished
+        else pd.DataFrame(columns=["label", "time"])
+    )
+    table.to_csv(results / "metrics.csv", index=False)
+    if len(finished) == 2:
+        difference_table(*finished).to_csv(results / "difference.csv", index=False)
+    else:
+        (results / "difference.csv").unlink(missing_ok=True)
+    profiles = [
+        pd.DataFrame(
+            {
+                "label": c.label,
+                "x": c.require_grid().x,
+                "height": metrics.bank_height_profile(
+                    c.fractions[c.times[-1]], c.require_grid(), c.close_packing
+                ),
+            }
+        )
+        for c in finished
+    ]
+    (
+        pd.concat(profiles, ignore_index=True)
+        if profiles
+        else pd.DataFrame(columns=["label", "x", "height"])
+    ).to_csv(results / "bank_profile.csv", index=False)
+    arrays: dict[str, Any] = {f"{c.label}@{t}": c.fractions[t] for c in finished for t in c.times}
+    np.savez_compressed(results / "fields.npz", **arrays)
+
+    grid = cases[0].require_grid()
+    params = cases[0].params
+    summary = {
+        "title": title,
+        "created": clock.strftime("%Y-%m-%dT%H:%M:%S%z"),
+        "labels": labels,
+        "cases": {
+            c.label: {
+                "case_dir": str(c.case_dir),
+                "method": c.method.key,
+                "solver": c.method.solver,
+                "status": c.status,
+                "message": c.message,
+                "log_tail": c.log_tail,
+                "runtime_s": c.runtime_s,
+                "parcels": c.parcels,
+            }
+            for c in cases
+        },
+        "parameters": {**params, "reynolds": paper.reynolds_of(params)},
+        "grid": {
+            "length": grid.length,
+            "height": grid.height,
+            "nx": grid.nx,
+            "ny": grid.ny,
+            "close_packing": cases[0].close_packing,
+        },
+        "versions": versions(),
+        "definitions": metrics.DEFINITIONS,
+        "paper": paper.run_rows(params, {c.label: c.method.key for c in cases}, table),
+    }
+    (results / "summary.json").write_text(json.dumps(summary, indent=2, default=_json_default))
+    return table
+
+
+@dataclass
+class Results:
+    """A results folder read back."""
+
+    summary: dict[str, Any]
+    metrics: pd.DataFrame
+    difference: pd.DataFrame
+    bank_profile: pd.DataFrame
+    #: label -> {time name: (ny, nx) array}, in summary label order, finished labels only.
+    fields: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
+
+    @property
+    def labels(self) -> list[str]:
+        return list(self.summary.get("labels") or self.summary.get("cases", {}).keys())
+
+    def case(self, label: str) -> dict[str, Any]:
+        return dict(self.summary.get("cases", {}).get(label, {}))
+
+    @property
+    def grid(self) -> dict[str, Any]:
+        return dict(self.summary.get("grid", {}))
+
+    @property
+    def close_packing(self) -> float:
+        return float(self.grid.get("close_packing", 0.6))
+
+    def rows_for(self, table: pd.DataFrame, label: str) -> pd.DataFrame:
+        """One label's rows of a table, in time order."""
+        if table.empty or "label" not in table:
+            return pd.DataFrame()
+        rows = table[table["label"] == label]
+        return rows.sort_values("time") if "time" in rows else rows
+
+
+def load_results(results: Path) -> Results:
+    path = Path(results) / "summary.json"
+    if not path.is_file():
+        raise HarnessError(
+            f"no {path}: this is not a finished run folder (summary.json is "
+            f"written by `harness run` / `harness compare`)"
+        )
+    try:
+        summary = json.loads(path.read_text())
+    except json.JSONDecodeError as e:
+        raise HarnessError(f"{path} is not valid JSON ({e}); rerun the comparison") from e
+    res = Results(
+        summary,
+        _read_csv(path.parent / "metrics.csv"),
+        _read_csv(path.parent / "difference.csv"),
+        _read_csv(path.parent / "bank_profile.csv"),
+    )
+    res.fields = _read_fields(path.parent / "fields.npz", res.labels)
+    return res
+
+
+def _read_csv(path: Path) -> pd.DataFrame:
+    # A missing table is normal (difference.csv with one finished label): draw without it.
+    return pd.read_csv(path) if path.is_file() else pd.DataFrame()
+
+
+def _read_fields(path: Path, labels: list[str]) -> dict[str, dict[str, np.ndarray]]:
+    found: dict[str, dict[str, np.ndarray]] = {}
+    if not path.is_file():
+        return found
+    with np.load(path, allow_pickle=False) as npz:
+        for key in npz.files:
+            label, _, time = key.rpartition("@")
+            found.setdefault(label, {})[time] = np.asarray(npz[key], dtype=float)
+    # summary order, times in numeric order
+    return {
+        lb: dict(sorted(found[lb].items(), key=lambda kv: float(kv[0])))
+        for lb in labels
+        if lb in found
+    }

@@ -1,0 +1,260 @@
+"""`harness run`: render the case for each method into one run folder, run them at the
+same time, then read, measure, compare and report. Also batches (sweeps, grid studies) and
+reruns of cases as they are on disk."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import threading
+import time
+from collections.abc import Callable, Hashable, Mapping
+from concurrent.futures import ThreadPoolExecutor
+from contextlib import nullcontext
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TypeVar
+
+import pandas as pd
+
+from ..case.case import REPO_ROOT, Case
+from ..case.methods import KEYS, METHODS, Method
+from ..case.render import render_case
+from ..errors import HarnessError
+from ..report.run_report import build_report
+from ..results.casedata import load, method_of
+from ..results.measure import final_row
+from ..results.store import write_results
+from ..toolchain import Toolchain
+from .progress import ProgressDisplay
+from .runner import Progress, RunResult, run_case
+
+K = TypeVar("K", bound=Hashable)
+
+
+def default_run_dir(case: Case) -> Path:
+    return REPO_ROOT / "reports" / f"{case.name}-{time.strftime('%Y%m%d-%H%M%S')}"
+
+
+def prepare_run_dir(path: Path, force: bool) -> Path:
+    path = Path(path)
+    if path.exists() and any(path.iterdir()):
+        if not force:
+            raise HarnessError(f"{path} exists and is not empty; use --force to replace it")
+        shutil.rmtree(path)
+    path.mkdir(parents=True, exist_ok=True)
+    return path
+
+
+@dataclass
+class MethodSummary:
+    """A method's outcome and its final state, for the terminal."""
+
+    method: Method
+    result: RunResult
+    final: pd.Series | None = None
+    parcels: int | None = None
+
+    def lines(self) -> list[str]:
+        r = self.result
+        out = [f"{self.method.key}: {r.status} in {r.elapsed:.1f} s ({r.case_dir})"]
+        if r.ok and self.final is not None:
+            f = self.final
+            parcels = f", {self.parcels} parcels" if self.parcels is not None else ""
+            out.append(
+                f"  t = {f['time']:g} s: proppant {f['inventory']:.4e} m^3, max "
+                f"particle fraction {f['max_fraction']:.3f}, bank height max "
+                f"{f['bank_height_max']:.4f} m, mean {f['bank_height_mean']:.4f} m"
+                f"{parcels}"
+            )
+        elif not r.ok:
+            out.append("  " + r.message)
+            out.extend("  | " + line for line in r.log_tail[-15:])
+        return out
+
+
+@dataclass
+class RunOutcome:
+    run_dir: Path
+    summaries: list[MethodSummary]
+    report: Path | None = None
+    report_error: str = ""
+
+    @property
+    def ok(self) -> bool:
+        return all(s.result.ok for s in self.summaries)
+
+    def lines(self) -> list[str]:
+        out = [line for s in self.summaries for line in s.lines()]
+        if self.report:
+            out.append(f"report: {self.report}")
+        elif self.report_error:
+            out.append(f"report not built: {self.report_error}")
+        out.append(f"run folder: {self.run_dir}")
+        return out
+
+
+def parallel_jobs(n: int) -> int:
+    """Solvers to run at once: one per core, at most n."""
+    return max(1, min(n, os.cpu_count() or 1))
+
+
+def run_all(
+    case_dirs: Mapping[K, Path],
+    toolchain: Toolchain,
+    watchdog: float,
+    progress: Callable[[Progress], None] | None,
+) -> dict[K, RunResult]:
+    """Run each case's Allrun, as many at once as there are cores; never raises for a
+    solver fault (each result says ok, failed or hung)."""
+    cancel = threading.Event()
+    pool = ThreadPoolExecutor(max_workers=parallel_jobs(len(case_dirs)))
+    futures = {
+        k: pool.submit(
+            run_case, d, watchdog=watchdog, on_progress=progress, toolchain=toolchain, cancel=cancel
+        )
+        for k, d in case_dirs.items()
+    }
+    try:
+        return {k: f.result() for k, f in futures.items()}
+    except KeyboardInterrupt:
+        # Ctrl-C: stop every solver of the batch (each runs in its own session) and
+        # those not started yet; what is already written stays on disk.
+        cancel.set()
+        for f in futures.values():
+            f.cancel()
+        raise
+    finally:
+        pool.shutdown(wait=True)
+
+
+def _run_with_display(
+    case_dirs: Mapping[K, Path], toolchain: Toolchain, watchdog: float, quiet: bool
+) -> dict[K, RunResult]:
+    display = None if quiet else ProgressDisplay()
+    with display if display is not None else nullcontext():
+        return run_all(case_dirs, toolchain, watchdog, display)
+
+
+def analyse(
+    case_dirs: dict[str, Path], results: dict[str, RunResult], out_dir: Path, title: str
+) -> RunOutcome:
+    """Read, measure, compare and report finished cases (keyed by method) into out_dir; a
+    failure here keeps every computed result on disk and is reported in the outcome."""
+    summaries = {k: MethodSummary(METHODS[k], results[k]) for k in case_dirs}
+    try:
+        cases = [
+            load(
+                d,
+                status=results[k].status,
+                message=results[k].message,
+                log_tail=results[k].log_tail,
+                runtime_s=results[k].elapsed,
+            )
+            for k, d in case_dirs.items()
+        ]
+        table = write_results(cases, out_dir, title)
+        for key, data in zip(case_dirs, cases, strict=True):
+            summaries[key].final = final_row(table, data.label) if data.ok else None
+            summaries[key].parcels = data.parcels
+        return RunOutcome(Path(out_dir), list(summaries.values()), build_report(out_dir))
+    except (HarnessError, OSError, ValueError, KeyError) as exc:
+        return RunOutcome(
+            Path(out_dir), list(summaries.values()), None, f"{type(exc).__name__}: {exc}"
+        )
+
+
+def _solvers_ready(methods: tuple[str, ...], toolchain: Toolchain) -> None:
+    toolchain.require_openfoam()
+    for m in methods:
+        toolchain.solver(METHODS[m].solver)  # a clear error naming `make setup` if not built
+
+
+def _title(case: Case) -> str:
+    return f"{case.name}: Re = {case.reynolds:.4g}"
+
+
+def run(
+    case: Case,
+    method: str = "both",
+    out: Path | None = None,
+    force: bool = False,
+    quiet: bool = False,
+    watchdog: float = 300.0,
+) -> RunOutcome:
+    toolchain = Toolchain.locate()
+    methods = KEYS if method == "both" else (method,)
+    _solvers_ready(methods, toolchain)
+    case.validate()
+    run_dir = prepare_run_dir(out or default_run_dir(case), force)
+    case_dirs = {m: render_case(case, m, run_dir / m, toolchain) for m in methods}
+    results = _run_with_display(case_dirs, toolchain, watchdog, quiet)
+    return analyse(case_dirs, results, run_dir, _title(case))
+
+
+def run_batch(
+    cases: dict[str, Case],
+    out_dir: Path,
+    quiet: bool = True,
+    watchdog: float = 300.0,
+    methods: tuple[str, ...] = KEYS,
+) -> dict[str, RunOutcome]:
+    """Several cases (sweeps, grid studies): each into out_dir/<key>/ (replaced), every
+    solver of the batch in one queue with one per core, then each folder analysed."""
+    toolchain = Toolchain.locate()
+    _solvers_ready(methods, toolchain)
+    jobs: dict[tuple[str, str], Path] = {}
+    for key, case in cases.items():
+        case.validate()
+        folder = prepare_run_dir(Path(out_dir) / key, force=True)
+        for m in methods:
+            jobs[(key, m)] = render_case(case, m, folder / m, toolchain)
+    results = _run_with_display(jobs, toolchain, watchdog, quiet)
+    return {
+        key: analyse(
+            {m: jobs[(key, m)] for m in methods},
+            {m: results[(key, m)] for m in methods},
+            Path(out_dir) / key,
+            _title(case),
+        )
+        for key, case in cases.items()
+    }
+
+
+def cases_in(path: Path) -> dict[str, Path]:
+    """The harness cases in a folder: the folder itself, or its method subfolders."""
+    path = Path(path)
+    if (path / "system" / "controlDict").is_file():
+        return {method_of(path).key: path}
+    found: dict[str, Path] = {}
+    subfolders = (
+        sorted(p for p in path.iterdir() if (p / "system" / "controlDict").is_file())
+        if path.is_dir()
+        else []
+    )
+    for sub in subfolders:
+        key = method_of(sub).key
+        if key in found:
+            raise HarnessError(
+                f"{path} holds two {key} cases ({found[key].name}, "
+                f"{sub.name}); use `harness compare` for them"
+            )
+        found[key] = sub
+    if not found:
+        raise HarnessError(f"{path} is neither an OpenFOAM case nor a run folder of cases")
+    return found
+
+
+def rerun(path: Path, quiet: bool = False, watchdog: float = 300.0) -> RunOutcome:
+    """Rerun generated cases exactly as they are on disk (./Allclean, then ./Allrun; nothing
+    is re-rendered) and report on them in that folder."""
+    toolchain = Toolchain.locate()
+    toolchain.require_openfoam()
+    case_dirs = cases_in(path)
+    for case_dir in case_dirs.values():
+        if (case_dir / "Allclean").is_file():
+            done = toolchain.run(["./Allclean"], cwd=case_dir)
+            if done.returncode != 0:
+                raise HarnessError(f"{case_dir}/Allclean failed: {done.stderr.strip()}")
+    results = _run_with_display(case_dirs, toolchain, watchdog, quiet)
+    return analyse(case_dirs, results, Path(path), f"{Path(path).name} (rerun)")

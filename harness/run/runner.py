@@ -1,0 +1,185 @@
+"""Run a rendered case: its own ./Allrun, so the harness and a user rerunning by hand run
+exactly the same steps. The solver's log gives progress; a log that stops advancing for
+`watchdog` seconds means a hung solver (MPPICFoam is known to spin silently), which is
+killed and reported as hung.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import signal
+import subprocess
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..errors import HarnessError
+from ..toolchain import Toolchain
+
+_TIME_LINE = re.compile(rb"^Time = ([0-9.eE+-]+)\s*$", re.MULTILINE)
+
+
+@dataclass
+class Progress:
+    case: str  # the case folder, as "<run folder>/<method folder>"
+    solver: str
+    sim_time: float
+    end_time: float
+    elapsed: float
+
+    @property
+    def fraction(self) -> float:
+        return min(max(self.sim_time / self.end_time, 0.0), 1.0) if self.end_time > 0 else 0.0
+
+    @property
+    def remaining(self) -> float | None:
+        f = self.fraction
+        return self.elapsed * (1 - f) / f if f > 0.01 else None
+
+
+@dataclass
+class RunResult:
+    case_dir: Path
+    solver: str
+    status: str  # "ok", "failed", "hung", "cancelled"
+    elapsed: float
+    returncode: int | None = None
+    message: str = ""
+    log_tail: list[str] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "ok"
+
+
+def control_entry(case_dir: Path, entry: str, toolchain: Toolchain) -> str:
+    """An entry of system/controlDict with #include expanded, via foamDictionary."""
+    out = toolchain.run(
+        ["foamDictionary", "-entry", entry, "-value", "system/controlDict"],
+        cwd=case_dir,
+        timeout=60,
+    )
+    if out.returncode != 0:
+        raise HarnessError(
+            f"cannot read {entry} from {case_dir}/system/controlDict: "
+            f"{out.stderr.strip().splitlines()[-1:]}"
+        )
+    return out.stdout.strip()
+
+
+def tail(path: Path, lines: int = 25) -> list[str]:
+    if not path.is_file():
+        return []
+    with open(path, "rb") as fh:
+        fh.seek(0, os.SEEK_END)
+        fh.seek(max(fh.tell() - 16384, 0))
+        return fh.read().decode(errors="replace").splitlines()[-lines:]
+
+
+def run_case(
+    case_dir: Path,
+    *,
+    watchdog: float = 300.0,
+    on_progress: Callable[[Progress], None] | None = None,
+    toolchain: Toolchain | None = None,
+    poll: float = 0.25,
+    cancel: threading.Event | None = None,
+) -> RunResult:
+    """Run case_dir/Allrun to the end; never raises for a solver fault, reports it.
+    Setting `cancel` (e.g. on Ctrl-C while several cases run) kills the case's process
+    group: the solvers run in their own sessions, so a terminal's interrupt never reaches
+    them by itself."""
+    case_dir = Path(case_dir)
+    toolchain = toolchain or Toolchain.locate()
+    if not (case_dir / "Allrun").is_file():
+        raise HarnessError(f"{case_dir}/Allrun not found: not a case folder")
+    solver = control_entry(case_dir, "application", toolchain)
+    end_time = float(control_entry(case_dir, "endTime", toolchain))
+    log = case_dir / f"log.{solver}"
+    name = f"{case_dir.resolve().parent.name}/{case_dir.name}"
+
+    start = time.monotonic()
+    with open(case_dir / "log.Allrun", "wb") as out:
+        proc = subprocess.Popen(
+            ["./Allrun"],
+            cwd=case_dir,
+            env=toolchain.environment_in(case_dir),
+            stdout=out,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+        )
+    last_change = start
+    last_size = -1
+    offset = 0
+    sim_time = 0.0
+    status = None
+    while proc.poll() is None:
+        time.sleep(poll)
+        now = time.monotonic()
+        size = log.stat().st_size if log.is_file() else -1
+        if size != last_size:
+            last_size, last_change = size, now
+            if size > offset:
+                with open(log, "rb") as fh:
+                    fh.seek(offset)
+                    chunk = fh.read()
+                # Only whole lines: keep a partial last line for the next read.
+                cut = chunk.rfind(b"\n") + 1
+                offset += cut
+                times = _TIME_LINE.findall(chunk[:cut])
+                if times:
+                    sim_time = float(times[-1])
+                    if on_progress:
+                        on_progress(Progress(name, solver, sim_time, end_time, now - start))
+        elif log.is_file() and now - last_change > watchdog:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+            status = "hung"
+            break
+        if cancel is not None and cancel.is_set():
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+            status = "cancelled"
+            break
+    elapsed = time.monotonic() - start
+
+    if status == "cancelled":
+        return RunResult(
+            case_dir,
+            solver,
+            "cancelled",
+            elapsed,
+            None,
+            f"{solver} stopped on request (last simulated time {sim_time:g} s)",
+            tail(log),
+        )
+    if status == "hung":
+        return RunResult(
+            case_dir,
+            solver,
+            "hung",
+            elapsed,
+            None,
+            f"{solver} hung: its log did not advance for {watchdog:g} s "
+            f"(last simulated time {sim_time:g} s); killed",
+            tail(log),
+        )
+    if proc.returncode != 0:
+        failed = sorted(case_dir.glob("log.*"), key=lambda p: p.stat().st_mtime)
+        failed = [p for p in failed if p.name != "log.Allrun"]
+        bad = failed[-1] if failed else case_dir / "log.Allrun"
+        return RunResult(
+            case_dir,
+            solver,
+            "failed",
+            elapsed,
+            proc.returncode,
+            f"{bad.name[4:]} failed (exit {proc.returncode}); see {bad}",
+            tail(bad),
+        )
+    if on_progress:
+        on_progress(Progress(name, solver, end_time, end_time, elapsed))
+    return RunResult(case_dir, solver, "ok", elapsed, 0, "finished", tail(log, 5))

@@ -1,0 +1,118 @@
+/*---------------------------------------------------------------------------*\
+    proppant-harness: the packing projection of fracturePICFoam's parcels.
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Class
+    Foam::packingProjection
+
+Description
+    After the parcels moved, no cell stays past close packing.
+
+    Why: sand cannot pack past alphaPacked; in a real bank the contacts stop
+    the grains and the excess stays in the free space above or beside. The
+    particle stress and the packing barrier only act on velocities,
+    explicitly, one step late: in the dense bottom rows of a bank the
+    settling current, the drag and the parcel discreteness still filled
+    cells to 1.06-1.48 (paper case, Re 1000). This step enforces the
+    constraint on positions instead, as the packing "projection" of MP-PIC
+    and the particle shifting of coarse-grained DEM do.
+
+    Every cell above alphaPacked + tolerance (a donor) hands whole parcels,
+    the ones nearest the receiving face, across one face into a neighbour,
+    until it is at alphaPacked. The receiver is, in this order: the cell
+    above (against gravity) with free space, the side neighbour with most
+    free space, the cell below with free space, or, when no neighbour has
+    room, the cell above anyway (it passes the excess on upwards in the next
+    sweep, so a packed column lifts its excess to its top). Sweeps repeat
+    until no donor is left or maxSweeps is reached.
+
+    Parcels are moved, never changed: the mass is kept exactly. A moved
+    parcel keeps its velocity except for any component back into the cell
+    it left (an inelastic contact with the packed cell). Moves stay on this
+    processor (faces to a processor patch are not used). The fraction is
+    the cloud's own cell fraction sum(nParticle V_p)/V_cell, the one the
+    balance file reports.
+
+Usage (kinematicCloudProperties; the values come from caseParameters)
+    packingProjection
+    {
+        active      $packingProjection;
+        alphaPacked $closePacking;
+        tolerance   $packingProjectionTolerance;
+        maxSweeps   $packingProjectionMaxSweeps;
+    }
+    Without the subdictionary, or with active off, it does nothing.
+
+SourceFiles
+    packingProjection.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef packingProjection_H
+#define packingProjection_H
+
+#include "fvMesh.H"
+#include "DynamicList.H"
+#include "Switch.H"
+
+namespace Foam
+{
+
+template<class CloudType>
+class packingProjection
+{
+    typedef typename CloudType::parcelType parcelType;
+
+    Switch active_;
+    scalar alphaPacked_;
+    scalar tolerance_;
+    label maxSweeps_;
+
+    //- Unit vector against gravity
+    vector up_;
+
+
+    // Private Member Functions
+
+        //- The face of celli to hand a parcel across (-1: none), by the
+        //  order of preference above; volP the particle volume per cell
+        label receivingFace
+        (
+            const fvMesh& mesh,
+            const label celli,
+            const scalarField& volP
+        ) const;
+
+        //- Move the parcel of parcels nearest to facei across it; the
+        //  bookkeeping of the parcel lists and cell volumes follows it
+        void handOver
+        (
+            const fvMesh& mesh,
+            const label celli,
+            const label facei,
+            List<DynamicList<parcelType*>>& cellParcels,
+            scalarField& volP
+        ) const;
+
+
+public:
+
+    //- From the packingProjection subdictionary of kinematicCloudProperties
+    //  and gravity (whose direction only is used)
+    packingProjection(const dictionary& dict, const vector& g);
+
+    bool active() const { return active_; }
+
+    //- Bring every cell of the cloud past alphaPacked + tolerance back to
+    //  alphaPacked; logs what it did. Returns the number of parcels moved
+    //  (all processors).
+    label apply(CloudType& cloud) const;
+};
+
+} // End namespace Foam
+
+#ifdef NoRepository
+    #include "packingProjection.C"
+#endif
+
+#endif

@@ -1,0 +1,166 @@
+/*---------------------------------------------------------------------------*\
+    proppant-harness: particle force packingBarrier (see
+    PackingBarrierForce.H).
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "PackingBarrierForce.H"
+
+template<class CloudType>
+Foam::scalar Foam::PackingBarrierForce<CloudType>::ramp(const scalar theta) const
+{
+    const scalar xi = (theta - (alphaPacked_ - width_))/width_;
+    if (xi <= 0) { return 0; }
+    if (xi >= 1) { return 1; }
+    return sqr(xi)*(3 - 2*xi);
+}
+
+
+template<class CloudType>
+Foam::PackingBarrierForce<CloudType>::PackingBarrierForce
+(
+    CloudType& owner,
+    const fvMesh& mesh,
+    const dictionary& dict
+)
+:
+    ParticleForce<CloudType>(owner, mesh, dict, typeName, true),
+    alphaPacked_(this->coeffs().template get<scalar>("alphaPacked")),
+    width_(this->coeffs().template get<scalar>("width")),
+    hold_(mesh.nCells(), 0),
+    holdAcross_(mesh.nBoundaryFaces(), 0)
+{
+    if (!(alphaPacked_ > 0 && alphaPacked_ < 1 && width_ > 0 && width_ < alphaPacked_))
+    {
+        FatalIOErrorInFunction(this->coeffs())
+            << "packingBarrier needs 0 < width < alphaPacked < 1, got alphaPacked "
+            << alphaPacked_ << ", width " << width_ << exit(FatalIOError);
+    }
+}
+
+
+template<class CloudType>
+Foam::PackingBarrierForce<CloudType>::PackingBarrierForce
+(
+    const PackingBarrierForce& pb
+)
+:
+    ParticleForce<CloudType>(pb),
+    alphaPacked_(pb.alphaPacked_),
+    width_(pb.width_),
+    hold_(pb.hold_),
+    holdAcross_(pb.holdAcross_)
+{}
+
+
+template<class CloudType>
+void Foam::PackingBarrierForce<CloudType>::cacheFields(const bool store)
+{
+    if (!store)
+    {
+        return;
+    }
+    const fvMesh& mesh = this->mesh();
+    const volScalarField theta(this->owner().theta());
+
+    forAll(hold_, celli)
+    {
+        hold_[celli] = ramp(theta[celli]);
+    }
+    holdAcross_ = 0;
+    forAll(theta.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& tp = theta.boundaryField()[patchi];
+        if (!tp.coupled())
+        {
+            continue;
+        }
+        const scalarField thetaNbr(tp.patchNeighbourField());
+        const label offset = tp.patch().start() - mesh.nInternalFaces();
+        forAll(thetaNbr, i)
+        {
+            holdAcross_[offset + i] = ramp(thetaNbr[i]);
+        }
+    }
+}
+
+
+template<class CloudType>
+Foam::forceSuSp Foam::PackingBarrierForce<CloudType>::calcNonCoupled
+(
+    const typename CloudType::parcelType& p,
+    const typename CloudType::parcelType::trackingData& td,
+    const scalar dt,
+    const scalar mass,
+    const scalar Re,
+    const scalar muc
+) const
+{
+    forceSuSp value(Zero);
+    if (dt <= 0)
+    {
+        return value;
+    }
+    const fvMesh& mesh = this->mesh();
+    const label celli = p.cell();
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    const cell& faces = mesh.cells()[celli];
+
+    // Ramp of the packing across each face of this cell (0 where free)
+    scalar hMax = 0;
+    scalarList hAcross(faces.size(), scalar(0));
+    forAll(faces, i)
+    {
+        const label facei = faces[i];
+        hAcross[i] =
+            mesh.isInternalFace(facei)
+          ? hold_[own[facei] == celli ? nei[facei] : own[facei]]
+          : holdAcross_[facei - mesh.nInternalFaces()];
+        hMax = max(hMax, hAcross[i]);
+    }
+    if (hMax <= 0)
+    {
+        return value;
+    }
+
+    // The step integrates U_new = (U' + dt a)/(1 + dt b), with a the coupled
+    // (drag, pressure-gradient) acceleration towards the fluid plus gravity:
+    // choose U' so that U_new has no component into a packed face.
+    const typename CloudType::forceType& forces = this->owner().forces();
+    const forceSuSp Fcp(forces.calcCoupled(p, td, dt, mass, Re, muc));
+    vector a((Fcp.Sp()*td.Uc() + Fcp.Su())/mass);
+    // ... plus every other non-coupled force (gravity, particle stress, wall
+    // damping): the stress in particular pushes parcels out of dense cells.
+    forAll(forces, i)
+    {
+        if (&forces[i] != this)
+        {
+            a += forces[i].calcNonCoupled(p, td, dt, mass, Re, muc).Su()/mass;
+        }
+    }
+
+    const vector U(p.U());
+    vector Unew(U);
+    forAll(faces, i)
+    {
+        if (hAcross[i] <= 0)
+        {
+            continue;
+        }
+        const label facei = faces[i];
+        // Outward normal of the face seen from this cell
+        vector n(mesh.Sf()[facei]/mesh.magSf()[facei]);
+        if (mesh.isInternalFace(facei) && own[facei] != celli)
+        {
+            n = -n;
+        }
+        Unew -= hAcross[i]*max((Unew & n) + dt*(a & n), 0)*n;
+    }
+
+    value.Su() = mass*(Unew - U)/dt;
+    return value;
+}
+
+
+// ************************************************************************* //

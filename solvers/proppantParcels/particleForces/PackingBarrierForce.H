@@ -1,0 +1,108 @@
+/*---------------------------------------------------------------------------*\
+    proppant-harness: particle force of fracturePICFoam's parcels.
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Class
+    Foam::PackingBarrierForce
+
+Description
+    Guard against over-packing, the Lagrangian counterpart of the concentration
+    method's packing cut-off (settling switched off at close packing).
+
+    Close to packing, parcels are in lasting contact: a parcel cannot move into
+    a cell whose particle fraction is at close packing, so a bank builds cell by
+    cell from the bottom and its cells cannot be filled past packing from their
+    neighbours (parcels in a packed cell still move where their neighbours are
+    free: a packed cell needs support, and its top can be eroded by the flow).
+    Without this, one cell can jump from 0.64 to 0.96-1.2 in one step, after
+    which OpenFOAM's implicit packing correction spins forever in particle
+    tracking (the silent MPPICFoam hang).
+
+    Each step (cacheFields) the cloud's particle fraction theta gives, per cell,
+    h = ramp(theta), the cubic smooth step from 0 at alphaPacked - width to 1
+    at alphaPacked. For a parcel with velocity u, the force sets the
+    velocity the step starts from so that the velocity it ends with,
+    u_new = (u' + dt a)/(1 + dt b) (OpenFOAM's Euler parcel integration, with
+    a the coupled acceleration towards the fluid from the cloud's own drag and
+    pressure-gradient forces plus every other non-coupled force: gravity, the
+    particle stress, the wall damping), has no component into a packed
+    neighbour:
+        u' = u,  u' -= h_n max(u'.n + dt a.n, 0) n   face by face (n outward, h_n the
+    neighbour's ramp; face by face, as a cell between two packed neighbours
+    must block both). Without the dt a terms the implicit drag would carry the
+    parcel straight on into the packed cell with the slurry current.
+    Non-coupled and explicit: Su = m (u' - u)/dt; its momentum goes to the bank
+    and the walls, not to the fluid.
+
+Usage (kinematicCloudProperties, subModels.particleForces)
+    packingBarrier { alphaPacked 0.6; width 0.05; }
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef PackingBarrierForce_H
+#define PackingBarrierForce_H
+
+#include "ParticleForce.H"
+#include "volFields.H"
+
+namespace Foam
+{
+
+template<class CloudType>
+class PackingBarrierForce
+:
+    public ParticleForce<CloudType>
+{
+    const scalar alphaPacked_;
+    const scalar width_;
+
+    //- Per cell ramp of the particle fraction, and per boundary face the ramp
+    //  of the cell across a coupled (processor) patch, rebuilt each step
+    scalarField hold_;
+    scalarField holdAcross_;
+
+    scalar ramp(const scalar theta) const;
+
+public:
+
+    TypeName("packingBarrier");
+
+    PackingBarrierForce
+    (
+        CloudType& owner,
+        const fvMesh& mesh,
+        const dictionary& dict
+    );
+
+    PackingBarrierForce(const PackingBarrierForce& pb);
+
+    virtual autoPtr<ParticleForce<CloudType>> clone() const
+    {
+        return autoPtr<ParticleForce<CloudType>>
+        (
+            new PackingBarrierForce<CloudType>(*this)
+        );
+    }
+
+    virtual ~PackingBarrierForce() = default;
+
+    virtual void cacheFields(const bool store);
+
+    virtual forceSuSp calcNonCoupled
+    (
+        const typename CloudType::parcelType& p,
+        const typename CloudType::parcelType::trackingData& td,
+        const scalar dt,
+        const scalar mass,
+        const scalar Re,
+        const scalar muc
+    ) const;
+};
+
+} // End namespace Foam
+
+#ifdef NoRepository
+    #include "PackingBarrierForce.C"
+#endif
+
+#endif

@@ -1,0 +1,94 @@
+/*---------------------------------------------------------------------------*\
+    proppant-harness: particle force of fracturePICFoam's parcels.
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Class
+    Foam::WallDampingForce
+
+Description
+    Particle-wall damping of Zeng & Li (2020), Eq. 12: du_p/dt = ... - u_p/tauW.
+
+    The fracture faces act on a depth-averaged parcel's velocity relative to
+    the walls (not relative to the fluid), so the momentum goes to the walls:
+    a non-coupled force. OpenFOAM applies non-coupled forces explicitly, and
+    tauW can be shorter than the time step (viscous fluids), so the damping is
+    integrated exactly over the sub-step dt:
+        Su = -m u_p (1 - exp(-dt/tauW)) / dt,
+    which removes exactly the velocity that pure damping would remove and can
+    never reverse it (unconditionally stable).
+
+    1/tauW (coefficient "dampingRate", 1/s; 0 = off) is derived in the case from the
+    hydrodynamic wall effect on a sphere midway between two parallel walls
+    (Faxen; Happel & Brenner 1965, Low Reynolds number hydrodynamics, Ch. 7):
+    the Stokes drag relative to the walls grows by the factor
+        f(r) = 1 / (1 - 1.004 r + 0.418 r^3 + 0.21 r^4 - 0.169 r^5),  r = d/w,
+    and the part above 1 acts on u_p itself:
+        1/tauW = (f(r) - 1) 18 mu / (rho_p d^2).
+    For the paper's sand (d/w = 0.12) f = 1.137: tauW = 0.37 s at 1 cP and
+    3.7 ms at 100 cP. wallDampingScale in caseParameters multiplies 1/tauW
+    (0 switches the damping off).
+
+Usage (kinematicCloudProperties, subModels.particleForces)
+    wallDamping { dampingRate 2.7; }   // 1/tauW [1/s]
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef WallDampingForce_H
+#define WallDampingForce_H
+
+#include "ParticleForce.H"
+
+namespace Foam
+{
+
+template<class CloudType>
+class WallDampingForce
+:
+    public ParticleForce<CloudType>
+{
+    //- Damping rate 1/tauW [1/s]; 0 switches it off
+    const scalar rate_;
+
+public:
+
+    TypeName("wallDamping");
+
+    WallDampingForce
+    (
+        CloudType& owner,
+        const fvMesh& mesh,
+        const dictionary& dict
+    );
+
+    WallDampingForce(const WallDampingForce& df);
+
+    virtual autoPtr<ParticleForce<CloudType>> clone() const
+    {
+        return autoPtr<ParticleForce<CloudType>>
+        (
+            new WallDampingForce<CloudType>(*this)
+        );
+    }
+
+    virtual ~WallDampingForce() = default;
+
+    scalar dampingRate() const { return rate_; }
+
+    virtual forceSuSp calcNonCoupled
+    (
+        const typename CloudType::parcelType& p,
+        const typename CloudType::parcelType::trackingData& td,
+        const scalar dt,
+        const scalar mass,
+        const scalar Re,
+        const scalar muc
+    ) const;
+};
+
+} // End namespace Foam
+
+#ifdef NoRepository
+    #include "WallDampingForce.C"
+#endif
+
+#endif

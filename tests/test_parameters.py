@@ -1,0 +1,137 @@
+"""The parameter registry (harness/case/parameters.py) is the one declaration of every
+caseParameters entry: for each entry, one value it does not allow is refused by the harness
+and by both solvers' start-up checks (a user who edits caseParameters and reruns ./Allrun),
+each naming the entry; the dictionary documents every entry from the registry."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+
+import pytest
+from foamlib import FoamFile
+
+from harness.case.case import paper_case
+from harness.case.methods import KEYS, METHODS
+from harness.case.parameters import PARAMETERS, RELATIONS, Spec
+from harness.case.render import render_case
+from harness.closures import DEFAULTS, Closures
+from harness.errors import HarnessError
+
+
+def bad_value(spec: Spec) -> object:
+    """A value the entry does not allow: above its range, outside its choices, not a switch."""
+    if spec.kind is bool:
+        return "maybe"
+    if spec.choices:
+        return "notAChoice"
+    high = float(spec.high)  # type: ignore[arg-type]
+    value = 10 * high + 1
+    return int(value) if spec.kind is int else value
+
+
+def foam_text(spec: Spec, value: object) -> object:
+    """How a hand edit writes the value into the dictionary."""
+    if spec.downward_vector:
+        return [0, -float(value), 0]  # type: ignore[arg-type]
+    return value
+
+
+@pytest.mark.parametrize("name", list(PARAMETERS))
+def test_the_harness_refuses_a_value_outside_the_registry(name):
+    case = paper_case(1000)
+    with pytest.raises(HarnessError, match=f"'{name}'"):
+        case.set(name, bad_value(PARAMETERS[name]))
+        case.validate()
+
+
+@pytest.mark.parametrize("relation", RELATIONS, ids=lambda r: type(r).__name__)
+def test_the_harness_checks_every_relation(relation):
+    case = paper_case(1000)
+    if hasattr(relation, "op"):
+        right = case.value(relation.right)
+        # just across the relation's bound
+        value = right if relation.op == "<" else right * (1.5 if relation.op == "<=" else 0.5)
+        case.set(relation.left, value)
+        name = relation.left
+    else:
+        case.set(relation.name, relation.value)
+        other = next(
+            c for c in PARAMETERS[relation.required].choices if c != relation.required_value
+        )
+        case.set(relation.required, other)
+        name = relation.name
+    with pytest.raises(HarnessError, match=f"'{name}'"):
+        case.validate()
+
+
+def test_closures_take_their_defaults_from_the_registry():
+    cl = Closures(rho_fluid=1000.0, mu_fluid=1e-3, rho_particle=2500.0, d_particle=6e-4)
+    assert cl.viscosity_exponent == PARAMETERS["viscosityExponent"].default
+    assert cl.close_packing == PARAMETERS["closePacking"].default
+    assert set(DEFAULTS) == {n for n, s in PARAMETERS.items() if s.optional}
+
+
+def test_every_entry_is_documented_in_the_dictionary(tmp_path):
+    case_dir = render_case(paper_case(1000), "concentration", tmp_path / "c")
+    text = (case_dir / "constant" / "caseParameters").read_text()
+    lines = text.splitlines()
+    for name, spec in PARAMETERS.items():
+        index = next(i for i, line in enumerate(lines) if line.startswith(f"{name} "))
+        # the comment above the entry: its meaning and the allowed range from the registry
+        comment = []
+        for line in reversed(lines[:index]):
+            if not line.startswith("//"):
+                break
+            comment.insert(0, line[2:].strip())
+        joined = " ".join(comment)
+        assert spec.doc.split()[0] in joined, name
+        assert " ".join(spec.describe_range().split()) in joined, name
+
+
+@pytest.fixture(scope="module")
+def meshed_cases(tmp_path_factory, toolchain):
+    """One small, meshed case per method, its solver not yet run."""
+    root = tmp_path_factory.mktemp("startup")
+    case = paper_case(100)
+    for name, value in (("cellsX", 10), ("cellsY", 4), ("endTime", 0.01), ("writeInterval", 0.01)):
+        case.set(name, value)
+    cases = {}
+    for key in KEYS:
+        case_dir = render_case(case, key, root / key, toolchain)
+        shutil.copytree(case_dir / "0.orig", case_dir / "0")
+        for app in ("blockMesh", *METHODS[key].preprocessing):
+            out = toolchain.run([app], cwd=case_dir, timeout=120)
+            assert out.returncode == 0, out.stdout[-2000:]
+        cases[key] = case_dir
+    return cases
+
+
+@pytest.mark.parametrize("method", KEYS)
+def test_each_solver_refuses_each_entry_out_of_range_at_start_up(meshed_cases, toolchain, method):
+    case_dir = meshed_cases[method]
+    solver = str(toolchain.solver(METHODS[method].solver))
+    path = case_dir / "constant" / "caseParameters"
+    original = path.read_text()
+    missed = []
+    try:
+        for name, spec in PARAMETERS.items():
+            path.write_text(original)
+            FoamFile(path)[name] = foam_text(spec, bad_value(spec))
+            out = subprocess.run(
+                [solver],
+                cwd=case_dir,
+                env=toolchain.environment_in(case_dir),
+                capture_output=True,
+                text=True,
+                timeout=120,
+            )
+            log = out.stdout + out.stderr
+            if out.returncode == 0 or f"Parameter '{name}'" not in log:
+                missed.append(
+                    f"{name}: exit {out.returncode}, "
+                    f"{[line for line in log.splitlines() if 'FATAL' in line][:1]}"
+                )
+    finally:
+        path.write_text(original)
+    assert not missed, missed
