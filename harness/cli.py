@@ -3,14 +3,16 @@
 from __future__ import annotations
 
 import argparse
+import copy
 import json
 import math
+import signal
 import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from .case.methods import KEYS, METHODS
-from .errors import HarnessError, UsageError
+from .errors import HarnessError, Interrupted, UsageError
 
 if TYPE_CHECKING:
     from .case.case import Case
@@ -36,13 +38,46 @@ def _positive(text: str) -> float:
     return value
 
 
+def _non_negative(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number >= 0, got {text!r}") from None
+    if not 0 <= value < math.inf:
+        raise argparse.ArgumentTypeError(f"must be a finite number >= 0, got {text}")
+    return value
+
+
+def _fraction(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a volume fraction, got {text!r}") from None
+    if not 0 < value < 1:
+        raise argparse.ArgumentTypeError(f"must be a volume fraction in (0, 1), got {text}")
+    return value
+
+
+def _cells(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"expected a whole number of cells, got {text!r}"
+        ) from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {text}")
+    return value
+
+
 def _add_run(p: argparse.ArgumentParser) -> None:
     src = p.add_mutually_exclusive_group()
     src.add_argument(
         "--re",
         type=_positive,
         metavar="N",
-        help="paper case at Reynolds number N: muFluid = rhoFluid U w / N",
+        help="paper case at Reynolds number N: muFluid = rhoFluid U w / N, applied after "
+        "--set (1e-3 to 1e6 for the paper's rhoFluid, U and w: muFluid's range)",
     )
     src.add_argument("--case", metavar="FILE", help="case file (TOML) or a name under cases/")
     src.add_argument(
@@ -54,14 +89,19 @@ def _add_run(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--method", choices=KEYS + ("both",), default="both")
     p.add_argument("--out", type=Path, metavar="DIR", help="run folder (default under reports/)")
-    p.add_argument("--end-time", type=_positive, metavar="T", help="simulated time [s]")
-    p.add_argument("--cells", type=int, nargs=2, metavar=("NX", "NY"), help="mesh cells")
+    p.add_argument(
+        "--end-time",
+        type=_positive,
+        metavar="T",
+        help="simulated time [s] (sets endTime; lowers writeInterval to T if it is longer)",
+    )
+    p.add_argument("--cells", type=_cells, nargs=2, metavar=("NX", "NY"), help="mesh cells")
     p.add_argument(
         "--set",
         action="append",
         default=[],
         metavar="NAME=VALUE",
-        help="override any case parameter (repeatable); see cases/*.toml",
+        help="override any case parameter (repeatable); see constant/caseParameters",
     )
     p.add_argument("--force", action="store_true", help="replace an existing run folder")
     p.add_argument("--quiet", action="store_true", help="no progress display")
@@ -83,9 +123,9 @@ def _add_verify(p: argparse.ArgumentParser) -> None:
     p.add_argument("--diameter", type=_positive, metavar="D", help="particle diameter [m]")
     p.add_argument(
         "--concentration",
-        type=float,
+        type=_fraction,
         metavar="C0",
-        help="particle volume fraction of the suspension",
+        help="particle volume fraction of the suspension (below closePacking)",
     )
     p.add_argument(
         "--scheme",
@@ -95,6 +135,7 @@ def _add_verify(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--out", type=Path, metavar="DIR", help="work folder (default under reports/verify/)"
     )
+    p.add_argument("--force", action="store_true", help="replace an existing work folder")
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
@@ -129,8 +170,10 @@ def _reynolds_list(text: str) -> list[float]:
         raise argparse.ArgumentTypeError(
             f"expected comma-separated numbers, got {text!r}"
         ) from None
-    if not values or any(not (0 < v <= 1e7) for v in values):
-        raise argparse.ArgumentTypeError(f"Reynolds numbers must be in (0, 1e7], got {text!r}")
+    if not values or any(not (0 < v < math.inf) for v in values):
+        raise argparse.ArgumentTypeError(
+            f"Reynolds numbers must be finite numbers > 0, got {text!r}"
+        )
     return sorted(set(values))
 
 
@@ -163,7 +206,7 @@ def _add_sweep(p: argparse.ArgumentParser) -> None:
         help="override any case parameter (repeatable)",
     )
     p.add_argument("--end-time", type=_positive, metavar="T", help="simulated time [s]")
-    p.add_argument("--cells", type=int, nargs=2, metavar=("NX", "NY"), help="mesh cells")
+    p.add_argument("--cells", type=_cells, nargs=2, metavar=("NX", "NY"), help="mesh cells")
     p.add_argument(
         "--threshold",
         type=_positive,
@@ -172,7 +215,7 @@ def _add_sweep(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--uncertainty",
-        type=float,
+        type=_non_negative,
         metavar="U",
         help="relative uncertainty of the difference (default: a grid study at the "
         "Re nearest the crossover; give 0 to skip it)",
@@ -208,24 +251,28 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _case_from_args(args: argparse.Namespace, reynolds: float | None = None) -> Case:
-    """The case of --case or the paper case at `reynolds` (default 1000), with --set,
-    --end-time and --cells applied."""
-    from .case.case import load_case, paper_case, parse_assignment
+    """The case of --case or the paper case, with --set, --cells, --end-time and --re in
+    the order Overrides documents; notes on what a flag changed go to stderr."""
+    from .case.case import Overrides, build_case
 
-    if args.case:
-        case = load_case(args.case)
-    else:
-        case = paper_case(reynolds if reynolds is not None else 1000.0)
-    for text in args.set:
-        name, value = parse_assignment(text)
-        case.set(name, value)
-    if args.end_time is not None:
-        case.set("endTime", args.end_time)
-        case.set("writeInterval", min(case.parameters["writeInterval"], args.end_time))
-    if args.cells:
-        case.set("cellsX", args.cells[0])
-        case.set("cellsY", args.cells[1])
-    return case.validate()
+    overrides = Overrides(
+        reynolds=reynolds,
+        assignments=list(args.set),
+        end_time=args.end_time,
+        cells=tuple(args.cells) if args.cells else None,
+    )
+    case, notes = build_case(args.case, overrides)
+    for note in notes:
+        print(f"harness: note: {note}", file=sys.stderr)
+    return case
+
+
+def _default_out(kind: str) -> Path:
+    import time
+
+    from .case.case import REPO_ROOT
+
+    return REPO_ROOT / "reports" / f"{kind}-{time.strftime('%Y%m%d-%H%M%S')}"
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
@@ -239,6 +286,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
                 ("--cells", args.cells),
                 ("--set", args.set),
                 ("--out", args.out),
+                ("--force", args.force),
             )
             if value
         ]
@@ -250,48 +298,48 @@ def _cmd_run(args: argparse.Namespace) -> int:
         outcome = pipeline.rerun(args.case_dir, args.quiet, args.watchdog)
     else:
         case = _case_from_args(args, args.re)
+        methods = KEYS if args.method == "both" else (args.method,)
+        case.validate(methods)
         outcome = pipeline.run(case, args.method, args.out, args.force, args.quiet, args.watchdog)
     print("\n".join(outcome.lines()))
     return 0 if outcome.ok and outcome.report else 1
 
 
 def _cmd_report(args: argparse.Namespace) -> int:
+    from .folders import existing
     from .report.run_report import build_report
 
-    print(build_report(args.run_dir))
+    print(build_report(existing(args.run_dir)))
     return 0
 
 
 def _cmd_compare(args: argparse.Namespace) -> int:
-    import time
-
-    from .case.case import REPO_ROOT
+    from .folders import claim
     from .report.run_report import build_report
     from .results.casedata import load
+    from .results.measure import check_comparable
     from .results.store import write_results
-    from .run.pipeline import prepare_run_dir
 
     a, b = load(args.case_a), load(args.case_b)
     if args.labels:
         a.label, b.label = args.labels
     elif a.label == b.label:
         a.label, b.label = _distinct_names(args.case_a, args.case_b)
-    out = args.out or REPO_ROOT / "reports" / f"compare-{time.strftime('%Y%m%d-%H%M%S')}"
-    out = prepare_run_dir(out, args.force)
+    check_comparable(a, b)  # before anything is written
+    out = claim(args.out or _default_out("compare"), args.force, "compare", "report folder")
     write_results([a, b], out, f"{a.label} vs {b.label}")
     print(build_report(out))
-    return 0
+    failed = [c for c in (a, b) if not c.ok]
+    for c in failed:
+        print(f"harness: {c.label} ({c.case_dir}) has no results: {c.message}", file=sys.stderr)
+    return 1 if failed else 0
 
 
 def _cmd_validate(args: argparse.Namespace) -> int:
-    import time
-
-    from .case.case import REPO_ROOT
     from .checks.validate import validate
-    from .run.pipeline import prepare_run_dir
+    from .folders import claim
 
-    out = args.out or REPO_ROOT / "reports" / f"validate-{time.strftime('%Y%m%d-%H%M%S')}"
-    out = prepare_run_dir(out, args.force)
+    out = claim(args.out or _default_out("validate"), args.force, "validate", "output folder")
     v, index = validate(out, quick=args.quick, quiet=args.quiet, watchdog=args.watchdog)
     for r in v.failures:
         print(
@@ -307,15 +355,20 @@ def _cmd_validate(args: argparse.Namespace) -> int:
 
 
 def _cmd_sweep(args: argparse.Namespace) -> int:
-    import time
-
-    from .case.case import REPO_ROOT
+    from .case.case import parse_assignment
     from .checks import study, sweep
-    from .run.pipeline import prepare_run_dir
+    from .folders import claim
 
+    if any(parse_assignment(text)[0] == "muFluid" for text in args.set):
+        raise UsageError(
+            "a sweep sets muFluid from each Reynolds number of --re; --set muFluid does not apply"
+        )
     case = _case_from_args(args)
-    out = args.out or REPO_ROOT / "reports" / f"sweep-{time.strftime('%Y%m%d-%H%M%S')}"
-    out = prepare_run_dir(out, args.force)
+    for re in args.re:  # every Re of the sweep must be a valid case, before anything runs
+        probe = copy.deepcopy(case)
+        probe.set_reynolds(re)
+        probe.validate()
+    out = claim(args.out or _default_out("sweep"), args.force, "sweep", "output folder")
     result, index = sweep.sweep(
         case,
         args.re,
@@ -329,11 +382,17 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     cross = "none in range" if result.crossover is None else f"Re {result.crossover:.3g}"
     lo, hi = result.crossover_range
 
-    def show(v):
+    def show(v: float | None) -> str:
         return "beyond the swept range" if v is None else f"{v:.3g}"
 
     band = "" if lo is None and hi is None else f" (with its uncertainty: {show(lo)} to {show(hi)})"
     print(f"crossover of the method difference through {result.threshold:g}: {cross}{band}")
+    if result.failed:
+        print(
+            "no comparison at Re "
+            + ", ".join(f"{r:g}" for r in result.failed)
+            + ": a method failed or hung (see each Re's report)"
+        )
     print(f"report: {index}")
     return 0 if not result.failed else 1
 
@@ -347,67 +406,137 @@ def _distinct_names(a: Path, b: Path) -> tuple[str, str]:
     raise HarnessError(f"{a} and {b} are the same case")
 
 
-def _cmd_verify(args: argparse.Namespace) -> int:
-    from .checks.verify import check_module, core
+def _verify_options(args: argparse.Namespace) -> dict[str, float | str]:
+    """The check's options from the flags, each checked against what the check's case
+    allows, with the flag's name in the message."""
+    from .case.case import paper_case
+    from .case.parameters import PARAMETERS
 
-    workdir = args.out or core.default_workdir(args.check, args.method)
-    kwargs = {}
-    if args.viscosity is not None:
-        kwargs["viscosity"] = args.viscosity
-    if args.check == "settling":
-        if args.diameter is not None:
-            kwargs["diameter"] = args.diameter
-        if args.concentration is not None:
-            kwargs["concentration"] = args.concentration
-    if args.scheme is not None:
-        if args.check != "advection":
-            raise UsageError(f"--scheme applies to the advection check, not {args.check}")
-        kwargs["scheme"] = args.scheme
+    base = paper_case(1000)
     record = METHODS[args.method]
     if args.check not in record.checks:
         raise UsageError(
             f"`verify {args.check}` is not a check of the {record.label} "
             f"method; its checks are {', '.join(record.checks)}"
         )
-    if args.check in ("mass", "gravity-current", "advection") and "viscosity" in kwargs:
-        raise UsageError(f"--viscosity does not apply to the {args.check} check")
-    result = check_module(args.check).run(args.method, Path(workdir), **kwargs)
+    options: dict[str, float | str] = {}
+    takes = {
+        "viscosity": ("hele-shaw", "settling", "rest"),
+        "diameter": ("settling",),
+        "concentration": ("settling",),
+        "scheme": ("advection",),
+    }
+    for flag, checks in takes.items():
+        value = getattr(args, flag)
+        if value is None:
+            continue
+        if args.check not in checks:
+            raise UsageError(
+                f"--{flag} does not apply to the {args.check} check (it is an "
+                f"option of: {', '.join(checks)})"
+            )
+        options[flag] = value
+    mu = PARAMETERS["muFluid"]
+    if "viscosity" in options and not mu.low <= float(options["viscosity"]) <= mu.high:  # type: ignore[operator]
+        raise HarnessError(
+            f"--viscosity {options['viscosity']:g} is outside the allowed range "
+            f"{mu.describe_range()}"
+        )
+    aperture = base.value("aperture")
+    d = PARAMETERS["dParticle"]
+    if "diameter" in options and not d.low <= float(options["diameter"]) < aperture:  # type: ignore[operator]
+        raise HarnessError(
+            f"--diameter {options['diameter']:g} m must be in [{d.low:g}, "
+            f"aperture = {aperture:g}) m"
+        )
+    packing = base.value("closePacking")
+    if "concentration" in options and not float(options["concentration"]) < packing:
+        raise HarnessError(
+            f"--concentration {options['concentration']:g} must be below closePacking = {packing:g}"
+        )
+    return options
+
+
+def _cmd_verify(args: argparse.Namespace) -> int:
+    from .checks.verify import check_module, core
+    from .folders import claim
+
+    options = _verify_options(args)
+    workdir = claim(
+        args.out or core.default_workdir(args.check, args.method),
+        args.force,
+        "verify",
+        "work folder",
+    )
+    result = check_module(args.check).run(args.method, workdir, **options)
     print(json.dumps(result.to_json(), indent=2) if args.json else result.summary())
     return 0 if result.passed else 1
+
+
+COMMANDS = {
+    "run": _cmd_run,
+    "verify": _cmd_verify,
+    "report": _cmd_report,
+    "compare": _cmd_compare,
+    "validate": _cmd_validate,
+    "sweep": _cmd_sweep,
+}
+
+
+def _on_signal(signum: int, frame: object) -> None:
+    raise Interrupted(signum)
+
+
+def _internal_error(exc: BaseException) -> int:
+    """An error that is the harness's own fault: say so, keep the traceback in a file."""
+    import tempfile
+    import traceback
+
+    with tempfile.NamedTemporaryFile(
+        "w", prefix="harness-error-", suffix=".log", delete=False
+    ) as log:
+        traceback.print_exception(exc, file=log)
+    print(
+        f"harness: internal error (a bug in the harness, not in your input): "
+        f"{type(exc).__name__}: {exc}; the traceback is in {log.name}",
+        file=sys.stderr,
+    )
+    return 70
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args, extra = parser.parse_known_args(argv)
+    if args.command is None:
+        parser.print_help()
+        return 2
+    if extra:
+        parser.error(f"unrecognized arguments: {' '.join(extra)}")
+    # SIGTERM (timeout, a CI cancel) and SIGHUP stop the solvers as Ctrl-C does.
+    previous = {s: signal.signal(s, _on_signal) for s in (signal.SIGTERM, signal.SIGHUP)}
     try:
-        if args.command is None:
-            parser.print_help()
-            return 2
-        if extra:
-            parser.error(f"unrecognized arguments: {' '.join(extra)}")
         if args.command == "doctor":
             from . import doctor
 
             return doctor.main()
-        commands = {
-            "run": _cmd_run,
-            "verify": _cmd_verify,
-            "report": _cmd_report,
-            "compare": _cmd_compare,
-            "validate": _cmd_validate,
-            "sweep": _cmd_sweep,
-        }
-        return commands[args.command](args)
+        return COMMANDS[args.command](args)
     except HarnessError as exc:
         print(f"harness: error: {exc}", file=sys.stderr)
         return exc.exit_code
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
+        signum = exc.signum if isinstance(exc, Interrupted) else signal.SIGINT
+        name = signal.Signals(signum).name
         print(
-            "\nharness: interrupted; the solvers were stopped, and what they wrote is kept "
-            "(rerun a case with `harness run --case-dir`)",
+            f"\nharness: stopped by {name}; the solvers were stopped, and what they wrote is "
+            "kept (rerun a case with `harness run --case-dir`)",
             file=sys.stderr,
         )
-        return 130
+        return 128 + int(signum)
+    except Exception as exc:
+        return _internal_error(exc)
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
 
 
 if __name__ == "__main__":

@@ -28,16 +28,13 @@ class Check:
     detail: str
 
 
-def _newest_source_mtime() -> float:
-    newest = 0.0
-    for p in (REPO_ROOT / "solvers").rglob("*"):
-        if (
-            p.is_file()
-            and "lnInclude" not in p.parts
-            and not any(part.startswith("linux64") for part in p.parts)
-        ):
-            newest = max(newest, p.stat().st_mtime)
-    return newest
+def _build_is_current(tc: Toolchain) -> bool:
+    """The build script's own test: the content hash of solvers/ and the registry."""
+    script = REPO_ROOT / "scripts" / "build-solvers.sh"
+    done = subprocess.run(
+        ["bash", str(script), "--check", str(tc.build_dir)], capture_output=True, text=True
+    )
+    return done.returncode == 0
 
 
 def checks() -> list[Check]:
@@ -70,11 +67,9 @@ def checks() -> list[Check]:
         )
     )
 
-    # scripts/build-solvers.sh writes this stamp after each successful build (wmake does
-    # not relink an application when only the library changed, so binaries' own times
-    # say nothing).
-    stamp = tc.build_dir / "platforms" / ".solvers-hash"
-    stale = not stamp.is_file() or stamp.stat().st_mtime < _newest_source_mtime()
+    # The build script keeps a content hash of what it built (wmake does not relink an
+    # application when only the library changed, so the binaries' own times say nothing).
+    stale = not _build_is_current(tc)
     for name in OUR_APPS:
         path = tc.bin_dir / name
         if not path.is_file():

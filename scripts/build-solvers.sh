@@ -5,7 +5,13 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 set -euo pipefail
 
+# With --check it only says whether the build is current (exit 0) or not (exit 1).
 repo=$(cd "$(dirname "$0")/.." && pwd)
+check=false
+if [ "${1:-}" = "--check" ]; then
+  check=true
+  shift
+fi
 build=${1:-$repo/build}
 mkdir -p "$build"
 build=$(cd "$build" && pwd)  # Allwmake changes directory: every path must be absolute
@@ -15,11 +21,14 @@ stamp="$out/.solvers-hash"
 
 hash=$( (cd "$repo" && find solvers -type f ! -path '*/lnInclude/*' ! -path '*/Make/linux64*' \
           -print0 | sort -z | xargs -0 sha1sum; \
-          sha1sum harness/case/parameters.py harness/case/codegen.py; \
+          sha1sum harness/case/parameters.py harness/case/codegen.py harness/case/methods.py; \
           cat "$src/.harness-prepared") | sha1sum | cut -d' ' -f1)
 if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$hash" ] \
    && [ -x "$out/bin/fracturePICFoam" ] && [ -f "$out/lib/libproppantParcels.so" ]; then
   exit 0
+fi
+if $check; then
+  exit 1
 fi
 
 echo "setup: building solvers (log: $build/solvers-build.log)"

@@ -129,6 +129,7 @@ def test_a_hand_edited_value_out_of_range_stops_the_solver_clearly(
     # a concentration above packing used to run).
     case = paper_case(100)
     case.set("endTime", 0.02)
+    case.set("writeInterval", 0.02)
     case.set("cellsX", 20)
     case.set("cellsY", 5)
     case_dir = render_case(case, method, tmp_path / method)
@@ -142,6 +143,7 @@ def test_a_hand_edited_value_out_of_range_stops_the_solver_clearly(
 def test_a_volume_fraction_above_packing_in_0_stops_the_solver(tmp_path):
     case = paper_case(100)
     case.set("endTime", 0.02)
+    case.set("writeInterval", 0.02)
     case.set("cellsX", 20)
     case.set("cellsY", 5)
     case_dir = render_case(case, "concentration", tmp_path / "c")

@@ -32,7 +32,7 @@ def test_a_check_the_method_does_not_have_is_a_usage_error():
 
 def test_bad_reynolds_list_is_refused_clearly():
     out = run_cli("sweep", "--re", "10,-3")
-    assert out.returncode == 2 and "Reynolds numbers must be in (0, 1e7]" in out.stderr
+    assert out.returncode == 2 and "Reynolds numbers must be finite numbers > 0" in out.stderr
 
 
 def test_doctor_passes_on_a_set_up_machine(capsys):

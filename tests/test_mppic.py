@@ -126,3 +126,24 @@ def test_cached_dual_averaging_equals_openfoams_dual(tmp_path):
     ca, cb = read_cloud(runs["cachedDual"], "0.5"), read_cloud(runs["dual"], "0.5")
     assert len(ca.n_particle) == len(cb.n_particle) >= 100
     assert np.array_equal(ca.positions, cb.positions)
+
+
+def test_a_dilute_suspension_injects_parcels_and_balances(tmp_path):
+    # At C = 0.0005 at the inlet and 0.001 initially a parcel of the default basis holds
+    # less than one particle; OpenFOAM's default drops such parcels, and the run used to
+    # report "ok" with an empty slot.
+    r = mass.run(
+        METHOD,
+        tmp_path,
+        reynolds=1000.0,
+        end_time=0.2,
+        cells=(100, 25),
+        inlet_concentration=0.0005,
+        initial_concentration=0.001,
+    )
+    assert r.details["parcels"] > 100
+    assert r.rel_error <= 5e-3, r.summary()
+    assert r.details["injection_rel_error"] <= 5e-3
+    cloud = read_cloud(r.case_dir, time_names(r.case_dir)[-1])
+    assert cloud.n_particle.min() < 1, "the parcels carry fractions of a particle"
+    assert r.passed

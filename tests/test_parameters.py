@@ -13,7 +13,7 @@ from foamlib import FoamFile
 
 from harness.case.case import paper_case
 from harness.case.methods import KEYS, METHODS
-from harness.case.parameters import PARAMETERS, RELATIONS, Spec
+from harness.case.parameters import PARAMETERS, RELATIONS, Relation, Requires, Spec
 from harness.case.render import render_case
 from harness.closures import DEFAULTS, Closures
 from harness.errors import HarnessError
@@ -46,23 +46,39 @@ def test_the_harness_refuses_a_value_outside_the_registry(name):
 
 
 @pytest.mark.parametrize("relation", RELATIONS, ids=lambda r: type(r).__name__)
+def broken_relation(relation) -> tuple[str, object, str]:
+    """(entry, value, words): one entry set so that the relation just fails on the paper
+    case, and what the refusal must say."""
+    values = paper_case(1000).parameters
+    if isinstance(relation, Relation):
+        bound = relation.bound(values)
+        value = bound if relation.op == "<" else bound * (1.5 if relation.op == "<=" else 0.5)
+        return relation.left, value, f"'{relation.left}'"
+    other = next(c for c in PARAMETERS[relation.required].choices if c != relation.required_value)
+    return relation.required, other, f"'{relation.name}'"
+
+
+@pytest.mark.parametrize("relation", RELATIONS, ids=str)
 def test_the_harness_checks_every_relation(relation):
     case = paper_case(1000)
-    if hasattr(relation, "op"):
-        right = case.value(relation.right)
-        # just across the relation's bound
-        value = right if relation.op == "<" else right * (1.5 if relation.op == "<=" else 0.5)
-        case.set(relation.left, value)
-        name = relation.left
-    else:
+    name, value, words = broken_relation(relation)
+    if isinstance(relation, Requires):
         case.set(relation.name, relation.value)
-        other = next(
-            c for c in PARAMETERS[relation.required].choices if c != relation.required_value
-        )
-        case.set(relation.required, other)
-        name = relation.name
-    with pytest.raises(HarnessError, match=f"'{name}'"):
+    case.set(name, value)
+    assert case.parameters[name] == value
+    with pytest.raises(HarnessError, match=words) as refused:
         case.validate()
+    # the relation itself refused it, not a range
+    assert "must be" in str(refused.value) or "needs" in str(refused.value)
+
+
+def test_the_harness_refuses_a_step_longer_than_max_particle_courant():
+    case = paper_case(1000)  # 0.2 m/s at the inlet, 10 mm cells: 0.1 cells a step
+    case.set("maxParticleCourant", 0.05)
+    with pytest.raises(HarnessError, match=r"'deltaT' = 0.005 moves .* 0.1 cells"):
+        case.validate()
+    case.set("maxParticleCourant", 0.1)
+    case.validate()
 
 
 def test_closures_take_their_defaults_from_the_registry():
@@ -132,6 +148,39 @@ def test_each_solver_refuses_each_entry_out_of_range_at_start_up(meshed_cases, t
                     f"{name}: exit {out.returncode}, "
                     f"{[line for line in log.splitlines() if 'FATAL' in line][:1]}"
                 )
+    finally:
+        path.write_text(original)
+    assert not missed, missed
+
+
+@pytest.mark.parametrize("method", KEYS)
+def test_each_solver_refuses_each_of_its_relations_at_start_up(meshed_cases, toolchain, method):
+    case_dir = meshed_cases[method]
+    solver = str(toolchain.solver(METHODS[method].solver))
+    path = case_dir / "constant" / "caseParameters"
+    original = path.read_text()
+    rows = [broken_relation(r) + (r,) for r in RELATIONS if r.applies((method,))]
+    rows.append(("maxParticleCourant", 1e-3, "maxParticleCourant", None))  # the step check
+    missed = []
+    try:
+        for name, value, words, relation in rows:
+            path.write_text(original)
+            with FoamFile(path) as f:
+                if isinstance(relation, Requires):
+                    f[relation.name] = relation.value
+                f[name] = value
+            out = subprocess.run(
+                [solver],
+                cwd=case_dir,
+                env=toolchain.environment_in(case_dir),
+                capture_output=True,
+                text=True,
+                timeout=120,
+            )
+            log = out.stdout + out.stderr
+            words = words.replace("'", "")
+            if out.returncode == 0 or (f"Parameter '{words}" not in log and words not in log):
+                missed.append(f"{name} = {value}: exit {out.returncode}")
     finally:
         path.write_text(original)
     assert not missed, missed

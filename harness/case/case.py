@@ -7,18 +7,20 @@ the command line; `--re N` sets muFluid = rhoFluid U w / N.
 
 from __future__ import annotations
 
+import math
+import re
 import tomllib
+import unicodedata
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from ..errors import HarnessError
+from ..closures import Closures
+from ..errors import HarnessError, UsageError
 from .parameters import PARAMETERS, defaults, problems
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 CASES_DIR = REPO_ROOT / "cases"
-#: --re N: Re = rhoFluid inletVelocity aperture / muFluid.
-REYNOLDS_RANGE = (0.0, 1e7)
 
 
 @dataclass
@@ -64,16 +66,22 @@ class Case:
             ) from None
 
     def set_reynolds(self, re: float) -> None:
-        """muFluid = rhoFluid * inletVelocity * aperture / Re (the paper's definition)."""
-        low, high = REYNOLDS_RANGE
-        if not (low < re <= high):
+        """muFluid = rhoFluid * inletVelocity * aperture / Re (the paper's definition); the
+        Re that puts muFluid outside its range is refused with the range Re may take."""
+        if not (isinstance(re, (int, float)) and math.isfinite(re) and re > 0):
+            raise HarnessError(f"Reynolds number {re!r} must be a finite number > 0")
+        scale = self.value("rhoFluid") * self.value("inletVelocity") * self.value("aperture")
+        spec = PARAMETERS["muFluid"]
+        mu = scale / re
+        if not (spec.low <= mu <= spec.high):  # type: ignore[operator]
             raise HarnessError(
-                f"Reynolds number {re!r} is outside the allowed range ({low:g}, {high:g}]"
+                f"Reynolds number {re:g} needs muFluid = {mu:.3g} Pa s, outside its range "
+                f"{spec.describe_range()}: with rhoFluid {self.value('rhoFluid'):g} kg/m^3, "
+                f"inletVelocity {self.value('inletVelocity'):g} m/s and aperture "
+                f"{self.value('aperture'):g} m, Re can be {scale / spec.high:.3g} to "  # type: ignore[operator]
+                f"{scale / spec.low:.3g}"  # type: ignore[operator]
             )
-        p = self.parameters
-        self.set(
-            "muFluid", float(p["rhoFluid"]) * float(p["inletVelocity"]) * float(p["aperture"]) / re
-        )
+        self.set("muFluid", mu)
 
     @property
     def reynolds(self) -> float:
@@ -89,20 +97,100 @@ class Case:
         """A numeric parameter as a float."""
         return float(self.parameters[name])
 
+    @property
+    def cells(self) -> int:
+        return int(self.parameters["cellsX"]) * int(self.parameters["cellsY"])
+
     # -- checking -----------------------------------------------------------------------------
-    def validate(self) -> Case:
-        found = problems(self.parameters)
+    def validate(self, methods: tuple[str, ...] = ()) -> Case:
+        """Refuse what no method can run (and, for the methods given, their own relations;
+        empty: every method's)."""
+        if not NAME.fullmatch(self.name):
+            raise HarnessError(
+                f"case name {self.name!r} may hold only letters, digits and . _ - (it names "
+                "folders and goes into the case dictionaries)"
+            )
+        if "\n" in self.description or any(
+            unicodedata.category(ch) == "Cc" for ch in self.description
+        ):
+            raise HarnessError(
+                "case 'description' must be one line of text without control characters "
+                "(it goes into a comment of constant/caseParameters)"
+            )
+        found = problems(self.parameters, methods)
         if found:
             raise HarnessError(found[0])
         if self.closed and self.periodic:
             raise HarnessError("a case is either closed or periodic, not both")
+        self._check_regions()
+        self._check_size()
+        self._check_time_step()
+        return self
+
+    def _check_regions(self) -> None:
         packing = self.value("closePacking")
-        for r in self.regions:
+        length, height = self.value("length"), self.value("height")
+        for k, r in enumerate(self.regions):
+            where = f"region {k + 1} ({r.x0:g}, {r.y0:g}) - ({r.x1:g}, {r.y1:g})"
             if not (0 <= r.C < packing):
                 raise HarnessError(
-                    f"region concentration C = {r.C!r} must be in [0, closePacking = {packing!r})"
+                    f"{where}: concentration C = {r.C!r} must be in [0, closePacking = {packing!r})"
                 )
-        return self
+            if not (0 <= r.x0 < r.x1 <= length and 0 <= r.y0 < r.y1 <= height):
+                raise HarnessError(
+                    f"{where} must lie inside the slot [0, {length:g}] x [0, {height:g}] m "
+                    "with x0 < x1 and y0 < y1"
+                )
+
+    def _check_time_step(self) -> None:
+        """deltaT against maxParticleCourant: the solvers check the same at start-up."""
+        speed = max(
+            self.value("inletVelocity"),
+            Closures.from_dictionary(self.parameters).hindered_slip(0.0),
+        )
+        cell = min(
+            self.value("length") / self.value("cellsX"), self.value("height") / self.value("cellsY")
+        )
+        limit, dt = self.value("maxParticleCourant"), self.value("deltaT")
+        cells = speed * dt / cell
+        if cells > limit:
+            raise HarnessError(
+                f"parameter 'deltaT' = {dt!r} moves the inlet flow or a settling grain "
+                f"{cells:.3g} cells in one step, more than maxParticleCourant = {limit:g}: "
+                f"shorten deltaT (to at most {limit * cell / speed:.3g} s) or raise "
+                "maxParticleCourant"
+            )
+
+    def _check_size(self) -> None:
+        """Refuse a mesh that cannot fit in this machine's memory."""
+        need = self.cells * BYTES_PER_CELL
+        have = machine_memory()
+        if have and need > 0.8 * have:
+            raise HarnessError(
+                f"cellsX x cellsY = {self.cells:,} cells need about {need / 2**30:.3g} GiB "
+                f"(about {BYTES_PER_CELL / 1024:g} KiB a cell), more than this machine's "
+                f"{have / 2**30:.3g} GiB can hold; use fewer cells"
+            )
+
+
+#: Letters, digits, '.', '_', '-': what a case name (a folder name) may hold.
+NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]*")
+#: Memory per cell, measured with the solvers' peak resident size on 2,500 and 40,000 cells
+#: (paper case): 1.4 KiB for concentrationTransportFoam, 2.5 KiB for fracturePICFoam plus
+#: about 2 KiB of parcels at 10 per cell; twice that, for the analysis and a margin.
+BYTES_PER_CELL = 8 * 1024
+
+
+def machine_memory() -> int | None:
+    """Total memory of this machine in bytes (None if unknown)."""
+    try:
+        with open("/proc/meminfo") as fh:
+            for line in fh:
+                if line.startswith("MemTotal:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        return None
+    return None
 
 
 def parse_assignment(text: str) -> tuple[str, str]:
@@ -113,6 +201,13 @@ def parse_assignment(text: str) -> tuple[str, str]:
 
 
 CASE_FILE_KEYS = ("description", "reynolds", "closed", "periodic", "parameters", "regions")
+REGION_KEYS = ("x0", "y0", "x1", "y1", "C")
+
+
+def _number(value: Any, what: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise HarnessError(f"{what} = {value!r} must be a finite number")
+    return float(value)
 
 
 def load_case(path: str | Path) -> Case:
@@ -130,33 +225,129 @@ def load_case(path: str | Path) -> Case:
         data = tomllib.loads(path.read_text())
     except tomllib.TOMLDecodeError as exc:
         raise HarnessError(f"case file {path}: {exc}") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise HarnessError(f"case file {path} cannot be read: {exc}") from None
     unknown = set(data) - set(CASE_FILE_KEYS)
     if unknown:
         raise HarnessError(
             f"case file {path}: unknown keys {sorted(unknown)}; allowed: {sorted(CASE_FILE_KEYS)}"
         )
+    for key in ("closed", "periodic"):
+        if key in data and not isinstance(data[key], bool):
+            raise HarnessError(
+                f"case file {path}: '{key}' = {data[key]!r} must be true or "
+                "false (a TOML boolean, not a string)"
+            )
+    if not isinstance(data.get("description", ""), str):
+        raise HarnessError(f"case file {path}: 'description' must be a string")
+    parameters = data.get("parameters", {})
+    if not isinstance(parameters, dict):
+        raise HarnessError(f"case file {path}: [parameters] must be a table of name = value")
+    regions = data.get("regions", [])
+    if not isinstance(regions, list) or not all(isinstance(r, dict) for r in regions):
+        raise HarnessError(f"case file {path}: regions must be [[regions]] tables")
     case = Case(
         name=path.stem,
-        description=str(data.get("description", "")),
-        closed=bool(data.get("closed", False)),
-        periodic=bool(data.get("periodic", False)),
+        description=data.get("description", ""),
+        closed=data.get("closed", False),
+        periodic=data.get("periodic", False),
     )
-    for name, value in data.get("parameters", {}).items():
+    for name, value in parameters.items():
         case.set(name, value)
     if "reynolds" in data:
-        case.set_reynolds(float(data["reynolds"]))
-    for r in data.get("regions", []):
-        try:
-            case.regions.append(Region(**{k: float(v) for k, v in r.items()}))
-        except TypeError:
-            raise HarnessError(f"case file {path}: a region needs x0, y0, x1, y1, C") from None
+        case.set_reynolds(_number(data["reynolds"], f"case file {path}: 'reynolds'"))
+    for k, r in enumerate(regions):
+        if sorted(r) != sorted(REGION_KEYS):
+            raise HarnessError(
+                f"case file {path}: region {k + 1} needs exactly "
+                f"{', '.join(REGION_KEYS)}; it has {', '.join(r) or 'nothing'}"
+            )
+        case.regions.append(
+            Region(
+                **{
+                    key: _number(r[key], f"case file {path}: region {k + 1} '{key}'")
+                    for key in REGION_KEYS
+                }
+            )
+        )
     return case
+
+
+PAPER_CASE = "paper-re1000"
 
 
 def paper_case(re: float) -> Case:
     """The paper's Table 1 case at Reynolds number re."""
-    case = load_case(CASES_DIR / "paper-re1000.toml")
+    case = load_case(CASES_DIR / f"{PAPER_CASE}.toml")
     case.set_reynolds(re)
-    case.name = f"paper-re{re:g}"
-    case.description = f"Zeng & Li (2020) Table 1 slot at Re = {re:g}"
+    name_paper_case(case)
     return case
+
+
+def name_paper_case(case: Case) -> None:
+    """A paper case is named by its effective Reynolds number."""
+    re = case.reynolds
+    case.name = "paper-re" + f"{re:.6g}".replace("+", "")
+    case.description = f"Zeng & Li (2020) Table 1 slot at Re = {re:.4g}"
+
+
+@dataclass
+class Overrides:
+    """What the command line changes in a case, applied in one documented order: --set,
+    then --cells and --end-time, then --re (last, so that muFluid follows the density,
+    speed and aperture the case ends up with). A flag and a --set of the same entry are
+    refused, not ranked."""
+
+    reynolds: float | None = None
+    assignments: list[str] = field(default_factory=list)
+    end_time: float | None = None
+    cells: tuple[int, int] | None = None
+
+    def apply(self, case: Case, paper: bool) -> list[str]:
+        """Change case; return notes on what changed that was not asked for."""
+        given: dict[str, str] = {}
+        for text in self.assignments:
+            name, value = parse_assignment(text)
+            if name in given:
+                raise UsageError(f"--set {name} is given twice ({given[name]}, {value})")
+            given[name] = value
+        flags: tuple[tuple[str, tuple[str, ...], object], ...] = (
+            ("--cells", ("cellsX", "cellsY"), self.cells),
+            ("--end-time", ("endTime",), self.end_time),
+            ("--re", ("muFluid",), self.reynolds),
+        )
+        for flag, entries, flag_value in flags:
+            clash = [e for e in entries if e in given]
+            if flag_value is not None and clash:
+                raise UsageError(f"{flag} and --set {clash[0]} both set {clash[0]}; give one")
+        for name, value in given.items():
+            case.set(name, value)
+        notes = []
+        if self.cells is not None:
+            case.set("cellsX", self.cells[0])
+            case.set("cellsY", self.cells[1])
+        if self.end_time is not None:
+            case.set("endTime", self.end_time)
+            if "writeInterval" not in given and case.value("writeInterval") > self.end_time:
+                case.set("writeInterval", self.end_time)
+                notes.append(
+                    f"writeInterval lowered to the end time {self.end_time:g} s "
+                    "(--end-time; give --set writeInterval=... to choose it)"
+                )
+        if self.reynolds is not None:
+            case.set_reynolds(self.reynolds)
+        if paper:
+            name_paper_case(case)
+        return notes
+
+
+def build_case(
+    case_file: str | None, overrides: Overrides, default_reynolds: float = 1000.0
+) -> tuple[Case, list[str]]:
+    """The case of a case file, or the paper case, with the command line's overrides."""
+    if case_file:
+        case = load_case(case_file)
+    else:
+        case = paper_case(default_reynolds)
+    notes = overrides.apply(case, paper=not case_file)
+    return case, notes

@@ -13,6 +13,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+from .methods import METHODS
 from .parameters import PARAMETERS, RELATIONS, Relation, Requires, Spec
 
 
@@ -140,23 +141,31 @@ def header() -> str:
     comparisons = [r for r in RELATIONS if isinstance(r, Relation)]
     implications = [r for r in RELATIONS if isinstance(r, Requires)]
     lines += [
-        "//- left op right between two numeric entries (op: <, <=, >=)",
+        "//- left op right between two numeric entries (op: <, <=, >=), or left op",
+        "//  right/per when per is not empty (a cell size: length/cellsX); only in the",
+        "//  solvers listed in solvers (space-separated; empty: every solver)",
         "struct scalarRelation",
         "{",
         "    const char* left;",
         "    const char* op;",
         "    const char* right;",
+        "    const char* per;",
+        "    const char* solvers;",
+        "    const char* why;",
         "};",
         "",
         "static const scalarRelation scalarRelations[] =",
         "{",
     ]
     lines += [
-        f"    {{{_cxx_string(r.left)}, {_cxx_string(r.op)}, {_cxx_string(r.right)}}},"
+        f"    {{{_cxx_string(r.left)}, {_cxx_string(r.op)}, {_cxx_string(r.right)}, "
+        f"{_cxx_string(r.per)}, "
+        f"{_cxx_string(' '.join(METHODS[m].solver for m in r.methods))}, "
+        f"{_cxx_string(r.why)}}},"
         for r in comparisons
     ]
     lines += [
-        "    {nullptr, nullptr, nullptr}",
+        "    {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr}",
         "};",
         f"static const int nScalarRelations = {len(comparisons)};",
         "",

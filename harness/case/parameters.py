@@ -352,6 +352,17 @@ PARAMETERS: dict[str, Spec] = _specs(
     Spec("deltaT", 5e-3, "s", "time step", "numerics", 1e-8, 10.0),
     Spec("writeInterval", 0.5, "s", "interval between written fields", "numerics", 1e-6, 1e6),
     Spec(
+        "maxParticleCourant",
+        1.0,
+        "",
+        "largest distance, in cells, that the inlet flow or a single settling grain covers "
+        "in one time step, deltaT max(inletVelocity, settling speed) / cell size: a longer "
+        "step is refused (raise this to run one anyway)",
+        "numerics",
+        1e-3,
+        1e3,
+    ),
+    Spec(
         "maxCourant",
         0.5,
         "",
@@ -404,21 +415,35 @@ PARAMETERS: dict[str, Spec] = _specs(
 
 @dataclass(frozen=True)
 class Relation:
-    """left OP right between two numeric parameters (OP one of <, <=, >=)."""
+    """left OP right (OP one of <, <=, >=) between two numeric parameters, or between one
+    and another divided by a third (right / per: a cell size, length / cellsX). `methods`
+    limits it to the cases of those methods (empty: every method)."""
 
     left: str
     op: str
     right: str
+    per: str = ""
+    methods: tuple[str, ...] = ()
+    why: str = ""
+
+    def bound(self, values: dict[str, Value]) -> float:
+        right = float(values[self.right])
+        return right / float(values[self.per]) if self.per else right
+
+    def applies(self, methods: tuple[str, ...]) -> bool:
+        return not self.methods or any(m in self.methods for m in methods)
 
     def holds(self, values: dict[str, Value]) -> bool:
-        a, b = float(values[self.left]), float(values[self.right])
+        a, b = float(values[self.left]), self.bound(values)
         return {"<": a < b, "<=": a <= b, ">=": a >= b}[self.op]
 
     def message(self, values: dict[str, Value]) -> str:
         words = {"<": "must be below", "<=": "must be at most", ">=": "must be at least"}
+        right = f"{self.right}/{self.per}" if self.per else self.right
+        why = f" ({self.why})" if self.why else ""
         return (
             f"parameter '{self.left}' = {values[self.left]!r} {words[self.op]} "
-            f"{self.right} = {values[self.right]!r}"
+            f"{right} = {self.bound(values)!r}{why}"
         )
 
 
@@ -431,6 +456,9 @@ class Requires:
     required: str
     required_value: str
     why: str
+
+    def applies(self, methods: tuple[str, ...]) -> bool:
+        return True
 
     def holds(self, values: dict[str, Value]) -> bool:
         return values[self.name] != self.value or values[self.required] == self.required_value
@@ -447,7 +475,26 @@ RELATIONS: tuple[Relation | Requires, ...] = (
     Relation("inletConcentration", "<", "closePacking"),
     Relation("initialConcentration", "<", "closePacking"),
     Relation("packingCutoffWidth", "<", "closePacking"),
+    Relation("endTime", ">=", "deltaT"),
     Relation("writeInterval", ">=", "deltaT"),
+    Relation("writeInterval", "<=", "endTime", why="no field would be written before the end"),
+    Relation("dParticle", "<", "aperture", why="a grain must fit in the fracture"),
+    Relation(
+        "dParticle",
+        "<",
+        "length",
+        per="cellsX",
+        methods=("mppic",),
+        why="the MP-PIC cell size: parcels are averaged over cells larger than a grain",
+    ),
+    Relation(
+        "dParticle",
+        "<",
+        "height",
+        per="cellsY",
+        methods=("mppic",),
+        why="the MP-PIC cell size: parcels are averaged over cells larger than a grain",
+    ),
     Requires(
         "convectionScheme",
         "WENO5",
@@ -462,9 +509,14 @@ def defaults() -> dict[str, Value]:
     return {name: spec.default for name, spec in PARAMETERS.items()}
 
 
-def problems(values: dict[str, Value]) -> list[str]:
-    """Every range, choice and relation that values break (empty: all allowed)."""
+def problems(values: dict[str, Value], methods: tuple[str, ...] = ()) -> list[str]:
+    """Every range, choice and relation (of these methods; empty: of every method) that
+    values break; empty: all allowed."""
     found = [m for name, spec in PARAMETERS.items() if (m := spec.problem(values[name]))]
     if not found:
-        found = [r.message(values) for r in RELATIONS if not r.holds(values)]
+        found = [
+            r.message(values)
+            for r in RELATIONS
+            if (not methods or r.applies(methods)) and not r.holds(values)
+        ]
     return found

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 import os
+import shlex
 import shutil
 from pathlib import Path
 from typing import Any
@@ -17,6 +18,7 @@ import jinja2
 import numpy as np
 
 from ..errors import HarnessError
+from ..folders import check_path
 from ..toolchain import Toolchain
 from .case import REPO_ROOT, Case
 from .methods import method as method_record
@@ -102,12 +104,15 @@ def parameter_groups(case: Case) -> list[dict]:
 
 
 def _environment() -> jinja2.Environment:
-    return jinja2.Environment(
+    env = jinja2.Environment(
         loader=jinja2.FileSystemLoader(str(TEMPLATES)),
         undefined=jinja2.StrictUndefined,
         keep_trailing_newline=True,
         autoescape=False,
     )
+    # Every string a shell script takes from outside goes through `sh` (quoted).
+    env.filters["sh"] = lambda value: shlex.quote(str(value))
+    return env
 
 
 def _sources(method: str) -> dict[Path, Path]:
@@ -126,11 +131,13 @@ def _sources(method: str) -> dict[Path, Path]:
 def render_case(case: Case, method: str, dest: Path, toolchain: Toolchain | None = None) -> Path:
     """Write the OpenFOAM case of `case` for `method` into dest (which must not exist)."""
     record = method_record(method)
-    case.validate()
-    dest = Path(dest)
+    case.validate((method,))
+    dest = check_path(Path(dest), "case folder")
     if dest.exists() and any(dest.iterdir()):
         raise HarnessError(f"{dest} exists and is not empty; choose another folder or --force")
     toolchain = toolchain or Toolchain.locate()
+    for path in (toolchain.project_dir, toolchain.build_dir):
+        check_path(path, "OpenFOAM or build folder")
     env = _environment()
     initial_parcels = initial_parcel_groups(case) if record.lagrangian else []
     context: dict[str, Any] = {

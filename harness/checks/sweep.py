@@ -104,7 +104,17 @@ def draw(result: SweepResult, path: Path) -> Path:
         lo, hi = result.crossover_range
         if lo is not None and hi is not None:
             ax.axvspan(lo, hi, color="C3", alpha=0.15, label="uncertainty (grid study)")
-    ax.set_xscale("log")
+    if len(t):
+        ax.set_xscale("log")
+    else:  # no Re has both methods finished: say so instead of an empty log axis
+        ax.text(
+            0.5,
+            0.5,
+            "no Reynolds number has both methods finished",
+            ha="center",
+            va="center",
+            transform=ax.transAxes,
+        )
     ax.set_xlabel("Re = rho_f U w / mu_f")
     ax.set_ylabel("method difference [-]")
     ax.grid(True, which="both", alpha=0.3)

@@ -180,6 +180,13 @@ def build_report(out_dir: Path) -> Path:
     """Build out_dir/index.html, out_dir/report.md and out_dir/figures/*.png from
     out_dir/results/; return the path of index.html."""
     out_dir = Path(out_dir)
+    if not (out_dir / "results" / "summary.json").is_file():
+        load_results(out_dir / "results")  # says what is missing
+    # An earlier report goes first: a failed rebuild must not leave it looking current.
+    for old in (out_dir / "index.html", out_dir / "report.md"):
+        old.unlink(missing_ok=True)
+    for name in CAPTIONS:
+        (out_dir / "figures" / f"{name}.png").unlink(missing_ok=True)
     res = load_results(out_dir / "results")
     figures = draw_figures(res, out_dir / "figures")
     title = str(res.summary.get("title", "proppant transport report"))

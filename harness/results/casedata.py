@@ -102,9 +102,14 @@ def load(
         return data
     name = method.fraction_field
     for t in time_names(case_dir):
-        if float(t) <= 0 or not (case_dir / t / name).is_file():
+        path = case_dir / t / name
+        if float(t) <= 0 or not path.is_file():
             continue
-        data.fractions[t] = read_field(case_dir, t, name, grid)
+        problem = _field_problem(case_dir, t, name, grid, data)
+        if problem:
+            data.status, data.message = "failed", problem
+            data.fractions = {}
+            return data
     if not data.fractions:
         data.status, data.message = "failed", f"no {name} field written in {case_dir}"
         return data
@@ -119,4 +124,48 @@ def load(
         data.balance = read_balance(case_dir)
     except HarnessError:
         data.balance = None
+    missing = _missing_proppant(data)
+    if missing:
+        data.status, data.message, data.fractions = "failed", missing, {}
     return data
+
+
+def _field_problem(case_dir: Path, t: str, name: str, grid: Grid, data: CaseData) -> str:
+    """Read one written fraction field into data; what is wrong with it, or ''."""
+    path = case_dir / t / name
+    if path.stat().st_size == 0:
+        return f"field {name} at t = {t} s is empty ({path}): was the disk full?"
+    try:
+        values = read_field(case_dir, t, name, grid)
+    except HarnessError as exc:
+        return f"field {name} at t = {t} s ({path}): {exc}"
+    except Exception as exc:  # a truncated or garbled file: foamlib's parse error
+        return f"field {name} at t = {t} s ({path}) cannot be read: {type(exc).__name__}: {exc}"
+    bad = ~np.isfinite(values)
+    if bad.any():
+        return (
+            f"field {name} at t = {t} s ({path}) has {int(bad.sum())} non-finite values "
+            "(NaN or inf): the solver diverged"
+        )
+    data.fractions[t] = values
+    return ""
+
+
+def _missing_proppant(data: CaseData) -> str:
+    """A case that should hold proppant but whose solver put none in: '' if fine."""
+    p = data.params
+    if data.balance is None or data.balance.empty:
+        return ""
+    injected = float(data.balance[data.method.balance.injected].iloc[-1])
+    mesh = data.case_dir / "constant" / "polyMesh" / "boundary"
+    has_inlet = mesh.is_file() and "inlet" in mesh.read_text()
+    expected = float(p.get("initialConcentration", 0)) > 0 or (
+        has_inlet and float(p.get("inletConcentration", 0)) * float(p.get("inletVelocity", 0)) > 0
+    )
+    if expected and injected <= 0 and all(float(c.max()) == 0 for c in data.fractions.values()):
+        return (
+            f"{data.method.solver} put no proppant into the slot although the case injects "
+            "some (every parcel it made was dropped?): the results would describe clear "
+            "fluid"
+        )
+    return ""

@@ -90,7 +90,18 @@ def read_field(case_dir: Path, time: str, name: str, grid: Grid | None = None) -
     path = Path(case_dir) / time / name
     if not path.is_file():
         raise HarnessError(f"field {name} not written at time {time} in {case_dir}")
+    _check_complete(path)
     return grid.as_grid(np.asarray(FoamFieldFile(path).internal_field, dtype=float))
+
+
+def _check_complete(path: Path) -> None:
+    """Refuse a field file that stops short (a full disk, a killed writer): its brackets
+    do not close. foamlib's parser can take minutes over such a file before it fails."""
+    text = path.read_bytes()
+    if not text.strip():
+        raise HarnessError(f"{path} is empty")
+    if text.count(b"{") != text.count(b"}") or text.count(b"(") != text.count(b")"):
+        raise HarnessError(f"{path} is truncated: its brackets do not close")
 
 
 def read_balance(case_dir: Path) -> pd.DataFrame:

@@ -39,14 +39,25 @@ def measure_case(data: CaseData) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def check_comparable(a: CaseData, b: CaseData) -> None:
+    """Two cases can be compared cell by cell: the same grid, named where it differs."""
+    ga, gb = a.require_grid(), b.require_grid()
+    differ = [
+        f"{name} {getattr(ga, name):g} vs {getattr(gb, name):g}"
+        for name in ("nx", "ny", "length", "height", "aperture")
+        if getattr(ga, name) != getattr(gb, name)
+    ]
+    if differ:
+        raise HarnessError(
+            f"{a.label} and {b.label} are on different grids ("
+            + ", ".join(differ)
+            + "); compare needs the same mesh"
+        )
+
+
 def difference_table(a: CaseData, b: CaseData) -> pd.DataFrame:
     """metrics.difference at every time both cases wrote."""
-    if a.grid != b.grid:
-        ga, gb = a.require_grid(), b.require_grid()
-        raise HarnessError(
-            f"{a.label} ({ga.nx} x {ga.ny}) and {b.label} "
-            f"({gb.nx} x {gb.ny}) are on different grids"
-        )
+    check_comparable(a, b)
     rows = []
     for t in a.times:
         match = [u for u in b.times if np.isclose(float(u), float(t))]

@@ -14,6 +14,7 @@ from __future__ import annotations
 import json
 import platform
 import time as clock
+import zipfile
 from dataclasses import dataclass, field
 from importlib import metadata as importlib_metadata
 from pathlib import Path
@@ -161,6 +162,8 @@ class Results:
 
 
 def load_results(results: Path) -> Results:
+    """Read a results folder, refusing one that is missing pieces or corrupt (the report
+    must never be built from half of it)."""
     path = Path(results) / "summary.json"
     if not path.is_file():
         raise HarnessError(
@@ -169,31 +172,74 @@ def load_results(results: Path) -> Results:
         )
     try:
         summary = json.loads(path.read_text())
-    except json.JSONDecodeError as e:
-        raise HarnessError(f"{path} is not valid JSON ({e}); rerun the comparison") from e
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise HarnessError(f"{path} is not valid JSON ({e}); rerun the comparison") from None
+    if (
+        not isinstance(summary, dict)
+        or not isinstance(summary.get("labels"), list)
+        or not isinstance(summary.get("cases"), dict)
+    ):
+        raise HarnessError(
+            f"{path} is not a harness summary (no labels and cases); rerun the comparison"
+        )
+    finished = [
+        lb
+        for lb in summary["labels"]
+        if isinstance(summary["cases"].get(lb), dict) and summary["cases"][lb].get("status") == "ok"
+    ]
+    folder = path.parent
     res = Results(
         summary,
-        _read_csv(path.parent / "metrics.csv"),
-        _read_csv(path.parent / "difference.csv"),
-        _read_csv(path.parent / "bank_profile.csv"),
+        _read_csv(folder / "metrics.csv", required=bool(finished)),
+        _read_csv(folder / "difference.csv", required=len(finished) == 2),
+        _read_csv(folder / "bank_profile.csv", required=bool(finished)),
     )
-    res.fields = _read_fields(path.parent / "fields.npz", res.labels)
+    for name, table in (("metrics.csv", res.metrics), ("bank_profile.csv", res.bank_profile)):
+        if finished and not {"label"} <= set(table.columns):
+            raise HarnessError(f"{folder / name} has no label column; rerun the comparison")
+        missing = [lb for lb in finished if table.empty or lb not in set(table["label"])]
+        if missing:
+            raise HarnessError(
+                f"{folder / name} has no rows for {', '.join(missing)} (a "
+                "truncated file?); rerun the comparison"
+            )
+    res.fields = _read_fields(folder / "fields.npz", res.labels)
+    missing = [lb for lb in finished if lb not in res.fields]
+    if missing:
+        raise HarnessError(
+            f"{folder / 'fields.npz'} holds no fields of {', '.join(missing)}; rerun the comparison"
+        )
     return res
 
 
-def _read_csv(path: Path) -> pd.DataFrame:
-    # A missing table is normal (difference.csv with one finished label): draw without it.
-    return pd.read_csv(path) if path.is_file() else pd.DataFrame()
+def _read_csv(path: Path, required: bool) -> pd.DataFrame:
+    # A missing table is normal where no case needs it (difference.csv with one label).
+    if not path.is_file():
+        if required:
+            raise HarnessError(f"{path} is missing; rerun the comparison")
+        return pd.DataFrame()
+    try:
+        return pd.read_csv(path)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
+        raise HarnessError(f"{path} cannot be read ({exc}); rerun the comparison") from None
 
 
 def _read_fields(path: Path, labels: list[str]) -> dict[str, dict[str, np.ndarray]]:
     found: dict[str, dict[str, np.ndarray]] = {}
     if not path.is_file():
         return found
-    with np.load(path, allow_pickle=False) as npz:
-        for key in npz.files:
-            label, _, time = key.rpartition("@")
-            found.setdefault(label, {})[time] = np.asarray(npz[key], dtype=float)
+    try:
+        with np.load(path, allow_pickle=False) as npz:
+            for key in npz.files:
+                label, _, time = key.rpartition("@")
+                values = np.asarray(npz[key], dtype=float)
+                if values.ndim != 2:
+                    raise ValueError(f"{key} is not a 2-D field")
+                found.setdefault(label, {})[time] = values
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as exc:
+        raise HarnessError(
+            f"{path} is not a valid fields file ({exc}); rerun the comparison"
+        ) from None
     # summary order, times in numeric order
     return {
         lb: dict(sorted(found[lb].items(), key=lambda kv: float(kv[0])))

@@ -5,7 +5,6 @@ reruns of cases as they are on disk."""
 from __future__ import annotations
 
 import os
-import shutil
 import threading
 import time
 from collections.abc import Callable, Hashable, Mapping
@@ -21,6 +20,7 @@ from ..case.case import REPO_ROOT, Case
 from ..case.methods import KEYS, METHODS, Method
 from ..case.render import render_case
 from ..errors import HarnessError
+from ..folders import claim, existing, release
 from ..report.run_report import build_report
 from ..results.casedata import load, method_of
 from ..results.measure import final_row
@@ -34,16 +34,6 @@ K = TypeVar("K", bound=Hashable)
 
 def default_run_dir(case: Case) -> Path:
     return REPO_ROOT / "reports" / f"{case.name}-{time.strftime('%Y%m%d-%H%M%S')}"
-
-
-def prepare_run_dir(path: Path, force: bool) -> Path:
-    path = Path(path)
-    if path.exists() and any(path.iterdir()):
-        if not force:
-            raise HarnessError(f"{path} exists and is not empty; use --force to replace it")
-        shutil.rmtree(path)
-    path.mkdir(parents=True, exist_ok=True)
-    return path
 
 
 @dataclass
@@ -69,7 +59,7 @@ class MethodSummary:
             )
         elif not r.ok:
             out.append("  " + r.message)
-            out.extend("  | " + line for line in r.log_tail[-15:])
+            out.extend("  | " + line for line in r.log_tail)
         return out
 
 
@@ -185,11 +175,14 @@ def run(
     toolchain = Toolchain.locate()
     methods = KEYS if method == "both" else (method,)
     _solvers_ready(methods, toolchain)
-    case.validate()
-    run_dir = prepare_run_dir(out or default_run_dir(case), force)
-    case_dirs = {m: render_case(case, m, run_dir / m, toolchain) for m in methods}
-    results = _run_with_display(case_dirs, toolchain, watchdog, quiet)
-    return analyse(case_dirs, results, run_dir, _title(case))
+    case.validate(methods)
+    run_dir = claim(out or default_run_dir(case), force)
+    try:
+        case_dirs = {m: render_case(case, m, run_dir / m, toolchain) for m in methods}
+        results = _run_with_display(case_dirs, toolchain, watchdog, quiet)
+        return analyse(case_dirs, results, run_dir, _title(case))
+    finally:
+        release(run_dir)
 
 
 def run_batch(
@@ -204,21 +197,26 @@ def run_batch(
     toolchain = Toolchain.locate()
     _solvers_ready(methods, toolchain)
     jobs: dict[tuple[str, str], Path] = {}
-    for key, case in cases.items():
-        case.validate()
-        folder = prepare_run_dir(Path(out_dir) / key, force=True)
-        for m in methods:
-            jobs[(key, m)] = render_case(case, m, folder / m, toolchain)
-    results = _run_with_display(jobs, toolchain, watchdog, quiet)
-    return {
-        key: analyse(
-            {m: jobs[(key, m)] for m in methods},
-            {m: results[(key, m)] for m in methods},
-            Path(out_dir) / key,
-            _title(case),
-        )
-        for key, case in cases.items()
-    }
+    for case in cases.values():
+        case.validate(methods)
+    folders = [claim(Path(out_dir) / key, force=True, command="batch") for key in cases]
+    try:
+        for folder, case in zip(folders, cases.values(), strict=True):
+            for m in methods:
+                jobs[(folder.name, m)] = render_case(case, m, folder / m, toolchain)
+        results = _run_with_display(jobs, toolchain, watchdog, quiet)
+        return {
+            key: analyse(
+                {m: jobs[(key, m)] for m in methods},
+                {m: results[(key, m)] for m in methods},
+                Path(out_dir) / key,
+                _title(case),
+            )
+            for key, case in cases.items()
+        }
+    finally:
+        for folder in folders:
+            release(folder)
 
 
 def cases_in(path: Path) -> dict[str, Path]:
@@ -250,11 +248,15 @@ def rerun(path: Path, quiet: bool = False, watchdog: float = 300.0) -> RunOutcom
     is re-rendered) and report on them in that folder."""
     toolchain = Toolchain.locate()
     toolchain.require_openfoam()
-    case_dirs = cases_in(path)
-    for case_dir in case_dirs.values():
-        if (case_dir / "Allclean").is_file():
-            done = toolchain.run(["./Allclean"], cwd=case_dir)
-            if done.returncode != 0:
-                raise HarnessError(f"{case_dir}/Allclean failed: {done.stderr.strip()}")
-    results = _run_with_display(case_dirs, toolchain, watchdog, quiet)
-    return analyse(case_dirs, results, Path(path), f"{Path(path).name} (rerun)")
+    path = existing(path, "case folder")
+    try:
+        case_dirs = cases_in(path)
+        for case_dir in case_dirs.values():
+            if (case_dir / "Allclean").is_file():
+                done = toolchain.run(["./Allclean"], cwd=case_dir)
+                if done.returncode != 0:
+                    raise HarnessError(f"{case_dir}/Allclean failed: {done.stderr.strip()}")
+        results = _run_with_display(case_dirs, toolchain, watchdog, quiet)
+        return analyse(case_dirs, results, Path(path), f"{Path(path).name} (rerun)")
+    finally:
+        release(path)

@@ -79,6 +79,36 @@ def tail(path: Path, lines: int = 25) -> list[str]:
         return fh.read().decode(errors="replace").splitlines()[-lines:]
 
 
+def excerpt(path: Path, lines: int = 25) -> list[str]:
+    """What a failed step's log says: OpenFOAM's FOAM FATAL block when there is one (it is
+    often followed by a stack trace longer than any tail), else the last lines."""
+    if not path.is_file():
+        return []
+    text = path.read_bytes()[-200_000:].decode(errors="replace").splitlines()
+    marks = [k for k, line in enumerate(text) if "FOAM FATAL" in line]
+    if not marks:
+        return text[-lines:]
+    start = max(marks[-1] - 1, 0)
+    block: list[str] = []
+    for line in text[start : start + 40]:
+        if block and line.strip().startswith(("#0", "FOAM exiting", "FOAM aborting")):
+            block.append(line)
+            break
+        block.append(line)
+    return block
+
+
+def _logs(case_dir: Path) -> list[Path]:
+    """The case's logs, oldest first (Allrun's own last: it is written throughout)."""
+    found = [p for p in case_dir.glob("log.*") if p.is_file() and p.name != "log.Allrun"]
+    return sorted(found, key=lambda p: p.stat().st_mtime)
+
+
+def _activity(case_dir: Path) -> int:
+    """A number that grows whenever any step of Allrun writes to its log."""
+    return sum(p.stat().st_size for p in case_dir.glob("log.*") if p.is_file())
+
+
 def run_case(
     case_dir: Path,
     *,
@@ -112,33 +142,35 @@ def run_case(
             start_new_session=True,
         )
     last_change = start
-    last_size = -1
+    last_activity = -1
     offset = 0
     sim_time = 0.0
     status = None
     while proc.poll() is None:
         time.sleep(poll)
         now = time.monotonic()
-        size = log.stat().st_size if log.is_file() else -1
-        if size != last_size:
-            last_size, last_change = size, now
-            if size > offset:
-                with open(log, "rb") as fh:
-                    fh.seek(offset)
-                    chunk = fh.read()
-                # Only whole lines: keep a partial last line for the next read.
-                cut = chunk.rfind(b"\n") + 1
-                offset += cut
-                times = _TIME_LINE.findall(chunk[:cut])
-                if times:
-                    sim_time = float(times[-1])
-                    if on_progress:
-                        on_progress(Progress(name, solver, sim_time, end_time, now - start))
-        elif log.is_file() and now - last_change > watchdog:
+        # The watchdog watches every step of Allrun (blockMesh, setFields, the solver).
+        activity = _activity(case_dir)
+        if activity != last_activity:
+            last_activity, last_change = activity, now
+        elif now - last_change > watchdog:
             os.killpg(proc.pid, signal.SIGKILL)
             proc.wait()
             status = "hung"
             break
+        size = log.stat().st_size if log.is_file() else 0
+        if size > offset:
+            with open(log, "rb") as fh:
+                fh.seek(offset)
+                chunk = fh.read()
+            # Only whole lines: keep a partial last line for the next read.
+            cut = chunk.rfind(b"\n") + 1
+            offset += cut
+            times = _TIME_LINE.findall(chunk[:cut])
+            if times:
+                sim_time = float(times[-1])
+                if on_progress:
+                    on_progress(Progress(name, solver, sim_time, end_time, now - start))
         if cancel is not None and cancel.is_set():
             os.killpg(proc.pid, signal.SIGKILL)
             proc.wait()
@@ -157,19 +189,21 @@ def run_case(
             tail(log),
         )
     if status == "hung":
+        logs = _logs(case_dir)
+        stuck = logs[-1] if logs else case_dir / "log.Allrun"
+        step = stuck.name[4:] if logs else "Allrun"
+        where = f" (last simulated time {sim_time:g} s)" if step == solver else ""
         return RunResult(
             case_dir,
             solver,
             "hung",
             elapsed,
             None,
-            f"{solver} hung: its log did not advance for {watchdog:g} s "
-            f"(last simulated time {sim_time:g} s); killed",
-            tail(log),
+            f"{step} hung: its log did not advance for {watchdog:g} s{where}; killed",
+            tail(stuck),
         )
     if proc.returncode != 0:
-        failed = sorted(case_dir.glob("log.*"), key=lambda p: p.stat().st_mtime)
-        failed = [p for p in failed if p.name != "log.Allrun"]
+        failed = _logs(case_dir)
         bad = failed[-1] if failed else case_dir / "log.Allrun"
         return RunResult(
             case_dir,
@@ -178,7 +212,7 @@ def run_case(
             elapsed,
             proc.returncode,
             f"{bad.name[4:]} failed (exit {proc.returncode}); see {bad}",
-            tail(bad),
+            excerpt(bad),
         )
     if on_progress:
         on_progress(Progress(name, solver, end_time, end_time, elapsed))

@@ -15,9 +15,10 @@ IOdictionary caseParameters
 );
 
 // Every registry entry present, before anything can fail on the values.
-checkCaseParameters(caseParameters, runTime);
+checkCaseParameters(caseParameters, runTime, args.executable());
 
 const proppantClosures closures(caseParameters);
+checkTimeStep(caseParameters, runTime, closures);
 const kynchSettlingFlux settling(closures);
 const concentrationControls controls(caseParameters, mesh);
 

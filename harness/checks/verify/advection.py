@@ -34,7 +34,6 @@ from __future__ import annotations
 
 import itertools
 import math
-import shutil
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -134,8 +133,6 @@ def run_advection(
     period; return the initial and final fields and the solver log."""
     case, steps = advection_case(n, scheme, courant, bounded, profile.bounds)
     case_dir = Path(workdir) / f"{profile.name}-{scheme}-{bounded}-N{n}" / "concentration"
-    if case_dir.exists():
-        shutil.rmtree(case_dir)
     xc = (np.arange(n) + 0.5) / n
     X, Y = np.meshgrid(xc, xc)  # cell = ix + n iy
     c0 = profile(X, Y).ravel()

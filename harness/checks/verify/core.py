@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import shutil
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -81,8 +80,6 @@ def default_workdir(check: str, method: str) -> Path:
 def run_check_case(case: Case, method: str, workdir: Path, watchdog: float = 300.0) -> Path:
     """Render the case into workdir/<method> and run it; a solver fault raises."""
     case_dir = Path(workdir) / method
-    if case_dir.exists():
-        shutil.rmtree(case_dir)
     render_case(case, method, case_dir)
     result = run_case(case_dir, watchdog=watchdog)
     if not result.ok:

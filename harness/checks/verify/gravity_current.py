@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from ...case.case import Region
+from ...errors import HarnessError
 from ...results.fields import read_field, read_grid, time_names
 from .. import similarity
 from .core import CheckResult, base_case, run_check_case
@@ -114,7 +115,10 @@ def run(
         r for r in rows if MIN_LENGTH_IN_HEIGHTS * height <= r["expected"] <= MAX_REACH * length
     ]
     if not usable:
-        raise AssertionError("no written time has a current long enough and clear of the walls")
+        raise HarnessError(
+            "gravity-current check: no written time has a current long enough and clear of "
+            f"the walls ({case_dir}); lengthen the run or the slot"
+        )
     for r in usable:
         r["rel_error"] = (
             max(abs(r["heavy"] - r["expected"]), abs(r["light"] - r["expected"])) / r["expected"]

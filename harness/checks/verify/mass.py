@@ -17,6 +17,7 @@ import numpy as np
 
 from ...case.case import Case, paper_case
 from ...case.methods import CONCENTRATION, MPPIC
+from ...errors import HarnessError
 from ...results import metrics
 from ...results.fields import read_balance, read_cloud, read_field, read_grid, time_names
 from .core import CheckResult, run_check_case
@@ -30,7 +31,11 @@ def run(
     reynolds: float = 1000.0,
     end_time: float = 2.0,
     cells: tuple[int, int] = (100, 25),
+    inlet_concentration: float | None = None,
+    initial_concentration: float = 0.0,
 ) -> CheckResult:
+    """The balance of the paper case, or of the same slot with another inlet or initial
+    (uniform) concentration: a dilute suspension must inject, and balance, too."""
     case = paper_case(reynolds)
     case.name = "mass"
     for name, value in (
@@ -38,8 +43,11 @@ def run(
         ("writeInterval", end_time / 4),
         ("cellsX", cells[0]),
         ("cellsY", cells[1]),
+        ("initialConcentration", initial_concentration),
     ):
         case.set(name, value)
+    if inlet_concentration is not None:
+        case.set("inletConcentration", inlet_concentration)
     case_dir = run_check_case(case, method, workdir)
     if method == "mppic":
         return _mppic_balance(case, case_dir, reynolds)
@@ -49,7 +57,10 @@ def run(
     last = read_balance(case_dir).iloc[-1]
     t, cum_in, cum_out = last["time"], last[columns.injected], last[columns.left]
     if not np.isclose(t, float(times[-1])):
-        raise AssertionError(f"balance ends at {t}, fields at {times[-1]}")
+        raise HarnessError(
+            f"mass check: the balance file ends at t = {t}, the fields at "
+            f"{times[-1]} ({case_dir}): the run did not finish writing"
+        )
     net = cum_in - cum_out
     # The aperture does not change in time; the solver writes it expanded.
     grid = read_grid(case_dir)
@@ -59,6 +70,11 @@ def run(
     ) - metrics.inventory(read_field(case_dir, times[0], "C", grid), grid, aperture)
     p = case.parameters
     injected = p["inletVelocity"] * p["height"] * p["aperture"] * p["inletConcentration"] * t
+    if injected <= 0:
+        raise HarnessError(
+            "mass check: the case injects nothing (inletConcentration or "
+            "inletVelocity is 0): there is no balance to check"
+        )
     result = CheckResult.relative(
         "mass", method, net, change, TOLERANCE[method], "m^3", case_dir=str(case_dir)
     )
@@ -104,14 +120,11 @@ def _mppic_balance(case: Case, case_dir: Path, reynolds: float) -> CheckResult:
         float(last[columns.left]),
     )
     in_slot = read_cloud(case_dir, times[-1]).particle_volume() * p["rhoParticle"]
+    # through the inlet, and the initial suspension (its parcels are injected at t = 0)
     expected_injected = (
-        p["inletVelocity"]
-        * p["height"]
-        * p["aperture"]
-        * p["inletConcentration"]
-        * p["rhoParticle"]
-        * t
-    )
+        p["inletVelocity"] * p["height"] * p["aperture"] * p["inletConcentration"] * t
+        + p["initialConcentration"] * p["length"] * p["height"] * p["aperture"]
+    ) * p["rhoParticle"]
     result = CheckResult.relative(
         "mass",
         "mppic",

@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from ...closures import Closures, closed_box_slip, wall_damping_rate
+from ...errors import HarnessError
 from ...results.fields import read_cloud, read_field, read_grid, time_names
 from .core import CheckResult, base_case, run_check_case
 
@@ -168,7 +169,12 @@ def _slip_of_parcels(
                 counts.append(len(dy))
         previous = (float(name), cloud.ids[uniform], cloud.positions[uniform, 1])
     if not velocities:
-        raise AssertionError("no parcel sits in a cell of the initial concentration")
+        raise HarnessError(
+            f"settling check: no parcel sits in a cell within {SUSPENSION_BAND:.0%} of the "
+            f"initial concentration {concentration:g} during the measurement window "
+            f"{window[0]:.3g}-{window[1]:.3g} s ({case_dir}); too few parcels per cell to "
+            "measure (raise parcelsPerCell)"
+        )
     u_particles = float(np.mean(velocities))
     return -u_particles / (1 - concentration), {
         "parcels_measured": counts,

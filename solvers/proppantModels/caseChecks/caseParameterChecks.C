@@ -9,6 +9,7 @@
 #include "proppantParameterRegistry.H"
 #include "OStringStream.H"
 #include "Switch.H"
+#include "stringOps.H"
 
 namespace
 {
@@ -140,7 +141,11 @@ void checkChoice(const dictionary& dict, const choiceEntry& c)
 void checkRelation(const dictionary& dict, const scalarRelation& r)
 {
     const scalar left = readParameter(dict, r.left);
-    const scalar right = readParameter(dict, r.right);
+    const bool perCell = *r.per;
+    const scalar right =
+        perCell
+      ? readParameter(dict, r.right)/readParameter(dict, r.per)
+      : readParameter(dict, r.right);
     const std::string op(r.op);
     const bool holds =
         op == "<" ? left < right
@@ -152,10 +157,34 @@ void checkRelation(const dictionary& dict, const scalarRelation& r)
             op == "<" ? "must be below"
           : op == "<=" ? "must be at most"
           : "must be at least";
+        OStringStream why;
+        if (*r.why)
+        {
+            why << " (" << r.why << ')';
+        }
         FatalIOErrorInFunction(entryTokens(dict, r.left))
             << "Parameter '" << r.left << "' = " << left << ' ' << words
-            << ' ' << r.right << " = " << right << exit(FatalIOError);
+            << ' ' << r.right << (perCell ? "/" : "") << r.per << " = " << right
+            << why.str().c_str() << exit(FatalIOError);
     }
+}
+
+
+// Whether the relation concerns this solver (its list is empty or names it)
+bool concerns(const scalarRelation& r, const word& application)
+{
+    if (!*r.solvers)
+    {
+        return true;
+    }
+    for (const auto& s : stringOps::splitSpace(std::string(r.solvers)))
+    {
+        if (s.str() == application)
+        {
+            return true;
+        }
+    }
+    return false;
 }
 
 
@@ -201,7 +230,8 @@ Foam::scalar Foam::readParameter(const dictionary& dict, const word& name)
 void Foam::checkCaseParameters
 (
     const dictionary& caseParameters,
-    const Time& runTime
+    const Time& runTime,
+    const word& application
 )
 {
     using namespace proppantParameters;
@@ -230,7 +260,11 @@ void Foam::checkCaseParameters
     }
     for (const scalarRelation* r = scalarRelations; r->left; ++r)
     {
-        if (present(r->left) && present(r->right))
+        if
+        (
+            concerns(*r, application)
+         && present(r->left) && present(r->right) && (!*r->per || present(r->per))
+        )
         {
             checkRelation(caseParameters, *r);
         }
@@ -252,6 +286,44 @@ void Foam::checkCaseParameters
             << "deltaT = " << dt << " (system/controlDict) is outside the"
             << " allowed range "
             << rangeText(dtRange.low, dtRange.high, dtRange.unit).c_str()
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::checkTimeStep
+(
+    const dictionary& caseParameters,
+    const Time& runTime,
+    const proppantClosures& closures
+)
+{
+    // The fastest the slurry or a grain moves: the inlet flow, or a single
+    // grain settling in clear fluid (the hindered slip at C = 0).
+    const scalar speed =
+        max
+        (
+            readParameter(caseParameters, "inletVelocity"),
+            closures.hinderedSlip(0, closures.muFluid())
+        );
+    const scalar cell =
+        min
+        (
+            readParameter(caseParameters, "length")
+           /readParameter(caseParameters, "cellsX"),
+            readParameter(caseParameters, "height")
+           /readParameter(caseParameters, "cellsY")
+        );
+    const scalar limit = readParameter(caseParameters, "maxParticleCourant");
+    const scalar dt = runTime.deltaTValue();
+    const scalar cells = speed*dt/cell;
+    if (cells > limit)
+    {
+        FatalIOErrorInFunction(caseParameters)
+            << "Parameter 'deltaT' = " << dt << " moves the inlet flow or a"
+            << " settling grain " << cells << " cells in one step, more than"
+            << " maxParticleCourant = " << limit << ": shorten deltaT (to at"
+            << " most " << limit*cell/speed << " s) or raise maxParticleCourant"
             << exit(FatalIOError);
     }
 }

@@ -38,13 +38,25 @@ class proppantClosures;
 scalar readParameter(const dictionary& dict, const word& name);
 
 //- Every registry entry present in caseParameters: numeric ranges, whole
-//  numbers, switches, choices, the relations between entries and the
-//  choices that need another; then the time step the run really uses
-//  (system/controlDict may set its own) against the deltaT range.
+//  numbers, switches, choices, the relations between entries that concern
+//  this application (the solver's name) and the choices that need another;
+//  then the time step the run really uses (system/controlDict may set its
+//  own) against the deltaT range.
 void checkCaseParameters
 (
     const dictionary& caseParameters,
-    const Time& runTime
+    const Time& runTime,
+    const word& application
+);
+
+//- The time step against maxParticleCourant: deltaT times the faster of the
+//  inlet velocity and a single grain's settling speed, over the smaller cell
+//  size, as harness/case/case.py checks it.
+void checkTimeStep
+(
+    const dictionary& caseParameters,
+    const Time& runTime,
+    const proppantClosures& closures
 );
 
 //- A particle volume fraction field (cells and patches) within
