@@ -8,8 +8,9 @@ import json
 import math
 import signal
 import sys
+from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from .case.methods import KEYS, METHODS
 from .errors import HarnessError, Interrupted, UsageError
@@ -28,46 +29,27 @@ SUBCOMMANDS = {
 }
 
 
-def _positive(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number > 0, got {text!r}") from None
-    if not 0 < value < math.inf:
-        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text}")
-    return value
+def _number_flag(
+    convert: Callable[[str], float], allowed: Callable[[float], bool], what: str
+) -> Callable[[str], Any]:
+    """An argparse type: text converted, then checked; the messages say what is expected."""
+
+    def parse(text: str) -> Any:
+        try:
+            value = convert(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}") from None
+        if not allowed(value):
+            raise argparse.ArgumentTypeError(f"must be {what}, got {text}")
+        return value
+
+    return parse
 
 
-def _non_negative(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number >= 0, got {text!r}") from None
-    if not 0 <= value < math.inf:
-        raise argparse.ArgumentTypeError(f"must be a finite number >= 0, got {text}")
-    return value
-
-
-def _fraction(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a volume fraction, got {text!r}") from None
-    if not 0 < value < 1:
-        raise argparse.ArgumentTypeError(f"must be a volume fraction in (0, 1), got {text}")
-    return value
-
-
-def _cells(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(
-            f"expected a whole number of cells, got {text!r}"
-        ) from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be at least 1, got {text}")
-    return value
+_positive = _number_flag(float, lambda v: 0 < v < math.inf, "a finite number > 0")
+_non_negative = _number_flag(float, lambda v: 0 <= v < math.inf, "a finite number >= 0")
+_fraction = _number_flag(float, lambda v: 0 < v < 1, "a volume fraction in (0, 1)")
+_cells = _number_flag(int, lambda v: v >= 1, "a whole number of cells, at least 1")
 
 
 def _add_run(p: argparse.ArgumentParser) -> None:

@@ -93,7 +93,7 @@ def test_run_rejects_bad_parameters_clearly(tmp_path):
 @pytest.mark.parametrize(
     "value, message",
     [
-        ("abc", "argument --re: expected a number > 0, got 'abc'"),
+        ("abc", "argument --re: expected a finite number > 0, got 'abc'"),
         ("-5", "argument --re: must be a finite number > 0, got -5"),
         ("inf", "argument --re: must be a finite number > 0, got inf"),
     ],

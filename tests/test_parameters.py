@@ -123,17 +123,19 @@ def meshed_cases(tmp_path_factory, toolchain):
     return cases
 
 
-@pytest.mark.parametrize("method", KEYS)
-def test_each_solver_refuses_each_entry_out_of_range_at_start_up(meshed_cases, toolchain, method):
-    case_dir = meshed_cases[method]
+def start_up_refusals(case_dir, toolchain, method, edits) -> list[str]:
+    """Run the solver on the meshed case once per (entries to write, word its refusal must
+    name); the edits it did not refuse."""
     solver = str(toolchain.solver(METHODS[method].solver))
     path = case_dir / "constant" / "caseParameters"
     original = path.read_text()
     missed = []
     try:
-        for name, spec in PARAMETERS.items():
+        for entries, word in edits:
             path.write_text(original)
-            FoamFile(path)[name] = foam_text(spec, bad_value(spec))
+            with FoamFile(path) as f:
+                for name, value in entries.items():
+                    f[name] = value
             out = subprocess.run(
                 [solver],
                 cwd=case_dir,
@@ -143,44 +145,32 @@ def test_each_solver_refuses_each_entry_out_of_range_at_start_up(meshed_cases, t
                 timeout=120,
             )
             log = out.stdout + out.stderr
-            if out.returncode == 0 or f"Parameter '{name}'" not in log:
-                missed.append(
-                    f"{name}: exit {out.returncode}, "
-                    f"{[line for line in log.splitlines() if 'FATAL' in line][:1]}"
-                )
+            if out.returncode == 0 or word not in log:
+                fatal = [line for line in log.splitlines() if "FATAL" in line][:1]
+                missed.append(f"{entries}: exit {out.returncode}, {fatal}")
     finally:
         path.write_text(original)
-    assert not missed, missed
+    return missed
+
+
+@pytest.mark.parametrize("method", KEYS)
+def test_each_solver_refuses_each_entry_out_of_range_at_start_up(meshed_cases, toolchain, method):
+    edits = [
+        ({name: foam_text(spec, bad_value(spec))}, f"Parameter '{name}'")
+        for name, spec in PARAMETERS.items()
+    ]
+    assert not start_up_refusals(meshed_cases[method], toolchain, method, edits)
 
 
 @pytest.mark.parametrize("method", KEYS)
 def test_each_solver_refuses_each_of_its_relations_at_start_up(meshed_cases, toolchain, method):
-    case_dir = meshed_cases[method]
-    solver = str(toolchain.solver(METHODS[method].solver))
-    path = case_dir / "constant" / "caseParameters"
-    original = path.read_text()
-    rows = [broken_relation(r) + (r,) for r in RELATIONS if r.applies((method,))]
-    rows.append(("maxParticleCourant", 1e-3, "maxParticleCourant", None))  # the step check
-    missed = []
-    try:
-        for name, value, words, relation in rows:
-            path.write_text(original)
-            with FoamFile(path) as f:
-                if isinstance(relation, Requires):
-                    f[relation.name] = relation.value
-                f[name] = value
-            out = subprocess.run(
-                [solver],
-                cwd=case_dir,
-                env=toolchain.environment_in(case_dir),
-                capture_output=True,
-                text=True,
-                timeout=120,
-            )
-            log = out.stdout + out.stderr
-            words = words.replace("'", "")
-            if out.returncode == 0 or (f"Parameter '{words}" not in log and words not in log):
-                missed.append(f"{name} = {value}: exit {out.returncode}")
-    finally:
-        path.write_text(original)
-    assert not missed, missed
+    edits = []
+    for relation in RELATIONS:
+        if not relation.applies((method,)):
+            continue
+        name, value, words = broken_relation(relation)
+        entries = {relation.name: relation.value} if isinstance(relation, Requires) else {}
+        entries[name] = value
+        edits.append((entries, "Parameter " + words))
+    edits.append(({"maxParticleCourant": 1e-3}, "maxParticleCourant"))  # the step check
+    assert not start_up_refusals(meshed_cases[method], toolchain, method, edits)
