@@ -216,10 +216,11 @@ def stock_cloud_properties(
     expanded.unlink()
 
     solution = d["solution"]
-    # Ours caches the dual averaging's point volumes (cachedDual, same results); stock
-    # MPPICFoam has only its own dual.
-    if solution.get("averagingMethod") == "cachedDual":
+    # Stock MPPICFoam has only OpenFOAM's averagings: ours (cloudInCell, the default, and
+    # cachedDual) become its dual, the one that also spreads a parcel over its neighbours.
+    if solution.get("averagingMethod") in ("cloudInCell", "cachedDual"):
         solution["averagingMethod"] = "dual"
+    solution.pop("cloudInCellCoeffs", None)
     solution["interpolationSchemes"] = {
         FIELD_NAMES.get(k, k): v for k, v in solution["interpolationSchemes"].items()
     }

@@ -85,6 +85,15 @@ def _add_run(p: argparse.ArgumentParser) -> None:
         metavar="NAME=VALUE",
         help="override any case parameter (repeatable); see constant/caseParameters",
     )
+    p.add_argument(
+        "--seeds",
+        type=_cells,
+        default=1,
+        metavar="N",
+        help="run MP-PIC N times with the random seeds randomSeed .. randomSeed + N - 1 "
+        "(randomSeed 0 unless set) and report each metric as the mean and its 95 %% "
+        "confidence interval",
+    )
     p.add_argument("--force", action="store_true", help="replace an existing run folder")
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.add_argument(
@@ -166,6 +175,14 @@ def _add_validate(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--out", type=Path, metavar="DIR", help="output folder (default reports/validate-<time>)"
     )
+    p.add_argument(
+        "--seeds",
+        type=_cells,
+        default=None,
+        metavar="N",
+        help="MP-PIC seeds of the paper runs (default 5, --quick 2): their metrics and the "
+        "method difference get 95 %% confidence intervals",
+    )
     p.add_argument("--force", action="store_true", help="replace an existing output folder")
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.add_argument("--watchdog", type=_positive, default=300.0, metavar="S")
@@ -204,6 +221,14 @@ def _add_sweep(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--out", type=Path, metavar="DIR", help="output folder (default reports/sweep-<time>)"
+    )
+    p.add_argument(
+        "--seeds",
+        type=_cells,
+        default=1,
+        metavar="N",
+        help="MP-PIC N times per Re (seeds randomSeed .. randomSeed + N - 1): the "
+        "difference's 95 %% confidence interval joins the crossover's uncertainty",
     )
     p.add_argument("--force", action="store_true", help="replace an existing output folder")
     p.add_argument("--quiet", action="store_true", help="no progress display")
@@ -269,6 +294,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
                 ("--set", args.set),
                 ("--out", args.out),
                 ("--force", args.force),
+                ("--seeds", args.seeds != 1),
             )
             if value
         ]
@@ -282,7 +308,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
         case = _case_from_args(args, args.re)
         methods = KEYS if args.method == "both" else (args.method,)
         case.validate(methods)
-        outcome = pipeline.run(case, args.method, args.out, args.force, args.quiet, args.watchdog)
+        outcome = pipeline.run(
+            case, args.method, args.out, args.force, args.quiet, args.watchdog, args.seeds
+        )
     print("\n".join(outcome.lines()))
     return 0 if outcome.ok and outcome.report else 1
 
@@ -322,7 +350,9 @@ def _cmd_validate(args: argparse.Namespace) -> int:
     from .folders import claim
 
     out = claim(args.out or _default_out("validate"), args.force, "validate", "output folder")
-    v, index = validate(out, quick=args.quick, quiet=args.quiet, watchdog=args.watchdog)
+    v, index = validate(
+        out, quick=args.quick, quiet=args.quiet, watchdog=args.watchdog, seeds=args.seeds
+    )
     for r in v.failures:
         print(
             f"FAIL {r.name}: measured {r.measured}, expected {r.expected}, "
@@ -359,6 +389,7 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
         args.watchdog,
         threshold=args.threshold or study.DIFFERENCE_THRESHOLD,
         relative_uncertainty=args.uncertainty,
+        seeds=args.seeds,
     )
     print(result.table.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
     cross = "none in range" if result.crossover is None else f"Re {result.crossover:.3g}"
@@ -403,9 +434,9 @@ def _verify_options(args: argparse.Namespace) -> dict[str, float | str]:
         )
     options: dict[str, float | str] = {}
     takes = {
-        "viscosity": ("hele-shaw", "settling", "rest"),
-        "diameter": ("settling",),
-        "concentration": ("settling",),
+        "viscosity": ("hele-shaw", "settling", "sedimentation", "rest"),
+        "diameter": ("settling", "sedimentation"),
+        "concentration": ("settling", "sedimentation"),
         "scheme": ("advection",),
     }
     for flag, checks in takes.items():

@@ -131,13 +131,14 @@ class Closures:
             v = v_new
         return v
 
+    def packing_ramp(self, c: float) -> float:
+        """0 below Ccp - packingCutoffWidth, a cubic smooth step to 1 at Ccp: where MP-PIC's
+        particle stress switches on and its packing barrier closes."""
+        return packing_ramp(c, self.close_packing, self.packing_cutoff_width)
+
     def packing_cutoff(self, c: float) -> float:
-        xi = (c - (self.close_packing - self.packing_cutoff_width)) / self.packing_cutoff_width
-        if xi <= 0.0:
-            return 1.0
-        if xi >= 1.0:
-            return 0.0
-        return 1.0 - xi * xi * (3.0 - 2.0 * xi)
+        """The concentration method's settling cut-off, 1 - packing_ramp."""
+        return 1.0 - self.packing_ramp(c)
 
     def settling_speed(self, c: float) -> float:
         """Settling (slip) speed of the concentration method at C [m/s]."""
@@ -152,6 +153,16 @@ class Closures:
     # -- array versions --------------------------------------------------------------------
     def viscosity_array(self, c: ArrayLike) -> np.ndarray:
         return np.vectorize(self.viscosity, otypes=[float])(c)
+
+
+def packing_ramp(c: float, close_packing: float, width: float) -> float:
+    """The packing ramp of solvers/proppantModels/closures/packingRamp.H."""
+    xi = (c - (close_packing - width)) / width
+    if xi <= 0.0:
+        return 0.0
+    if xi >= 1.0:
+        return 1.0
+    return xi * xi * (3.0 - 2.0 * xi)
 
 
 def stokes_speed(

@@ -113,17 +113,22 @@ def test_barree_conway_viscosity():
 
 def test_packing_cutoff_is_smooth_and_reaches_zero_at_close_packing():
     cl = Closures(**PAPER)
+    w = cl.packing_cutoff_width
+    assert w == 0.02  # the packing band: [0.58, 0.6]
     assert cl.packing_cutoff(0.5) == 1.0
-    assert cl.packing_cutoff(0.55) == 1.0
-    assert cl.packing_cutoff(0.575) == pytest.approx(0.5)
+    assert cl.packing_cutoff(0.6 - w) == 1.0
+    assert cl.packing_cutoff(0.6 - w / 2) == pytest.approx(0.5)
     assert cl.packing_cutoff(0.6) == 0.0
-    c = np.linspace(0.54, 0.61, 701)
+    c = np.linspace(0.57, 0.61, 4001)
     f = np.array([cl.packing_cutoff(x) for x in c])
     assert np.all(np.diff(f) <= 0)
     # C1 smooth: the slope is continuous (no jump bigger than the grid step allows).
     slope = np.diff(f) / np.diff(c)
-    assert np.max(np.abs(np.diff(slope))) < 2.0
+    assert np.max(np.abs(np.diff(slope))) < 6 / w**2 * (c[1] - c[0]) * 1.01
     assert cl.settling_speed(0.6) == 0.0
+    # MP-PIC's particle stress and packing barrier switch on with the complement
+    for x in c:
+        assert cl.packing_ramp(x) == pytest.approx(1 - cl.packing_cutoff(x), abs=1e-15)
 
 
 def test_cd_re_branches():

@@ -118,3 +118,25 @@ def test_verify_json_has_the_required_keys(tmp_path):
         assert key in data
     assert data["passed"] is True
     assert data["expected"] == pytest.approx(960.0)
+
+
+@pytest.mark.parametrize("mu", [1e-3, 1e-1])
+@pytest.mark.parametrize("c0", [0.001, 0.01, 0.1, 0.3, 0.4, 0.5])
+def test_settling_over_the_whole_range_of_concentrations(tmp_path, mu, c0):
+    # Dense suspensions used to be measured while the rising sediment crossed the window
+    # (-68 % at C0 = 0.45); the box is now sized from Kynch's fronts.
+    r = settling.run(METHOD, tmp_path, viscosity=mu, concentration=c0)
+    assert r.rel_error <= 0.02, r.summary()
+    assert r.details["expected_bed_rise_speed"] > 0
+
+
+@pytest.mark.parametrize("c0", [0.2, 0.45])
+def test_batch_sedimentation_follows_kynch(tmp_path, c0):
+    from harness.checks.verify import sedimentation
+
+    r = sedimentation.run(METHOD, tmp_path, viscosity=1e-2, concentration=c0)
+    q = {item["name"]: item for item in r.details["quantities"]}
+    assert set(q) == {"interface_speed", "bed_rise_speed", "final_bed_height"}
+    for name, item in q.items():
+        assert item["rel_error"] <= 0.03, (name, item)
+    assert r.passed and r.measured == q["interface_speed"]["measured"]

@@ -119,3 +119,33 @@ def test_smoothed_difference_removes_most_parcel_noise_but_keeps_real_difference
     # a front 10 columns further: the box average spreads but keeps the difference
     assert shifted["smoothed_mean_abs_difference"] == pytest.approx(0.2 * 10 / GRID.nx, rel=1e-12)
     assert np.allclose(metrics.box_average(np.full((5, 7), 0.3)), 0.3)
+
+
+def test_area_equivalent_bank_height_counts_partly_filled_cells():
+    c = np.zeros((GRID.ny, GRID.nx))
+    c[:3, 10] = CCP  # three packed cells
+    c[3, 10] = 0.75 * CCP  # a top cell three quarters full
+    c[4:, 10] = 0.2  # suspension above: not bank
+    c[:5, 20] = 0.52  # a loose bed: five cells at 0.87 of packing, no bank cell at all
+    c[0, 30], c[2, 30] = CCP, CCP  # a packed cell above a gap does not count
+    h = metrics.equivalent_height_profile(c, GRID, CCP)
+    assert h[10] == pytest.approx(3.75 * GRID.dy)
+    assert h[20] == pytest.approx(5 * 0.52 / CCP * GRID.dy)
+    assert h[30] == pytest.approx(GRID.dy)
+    # the cell count sees the packed cells only
+    counted = metrics.bank_height_profile(c, GRID, CCP)
+    assert counted[10] == pytest.approx(3 * GRID.dy) and counted[20] == 0.0
+    m = metrics.measure(c, GRID, CCP, THRESHOLD)
+    assert m["bank_height_equivalent_max"] == pytest.approx(5 * 0.52 / CCP * GRID.dy)
+
+
+def test_bed_median_fraction_sees_a_loose_bed():
+    c = np.zeros((GRID.ny, GRID.nx))
+    c[:4, :10] = CCP  # a packed bed, 4 cells high
+    c[4, :10] = 0.4  # its partly filled top cell: not part of the median
+    assert metrics.bed_median_fraction(c, CCP) == pytest.approx(CCP)
+    c[:4, :10] = 0.52  # a loose bed, as the lab-slot run had: no cell at 0.9 Ccp
+    assert metrics.bed_median_fraction(c, CCP) == pytest.approx(0.52)
+    assert metrics.bed_mask(c, CCP).sum() == 4 * 10  # the 0.4 cell tops each stack
+    assert np.isnan(metrics.bed_median_fraction(np.zeros_like(c), CCP))
+    assert not np.isnan(metrics.measure(c, GRID, CCP, THRESHOLD)["bed_median_fraction"])

@@ -1,6 +1,8 @@
 """The MP-PIC solver (fracturePICFoam) against its verification checks on coarse, short
 cases, the wall-damping closure, and the packing guard on the paper case."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -8,6 +10,7 @@ from harness.case.case import paper_case
 from harness.case.render import render_case
 from harness.checks.verify import hele_shaw, mass, settling
 from harness.closures import Closures, closed_box_slip, faxen_factor, wall_damping_rate
+from harness.results import metrics
 from harness.results.fields import read_balance, read_cloud, read_field, read_grid, time_names
 from harness.run.runner import run_case
 
@@ -34,6 +37,43 @@ def test_parcels_settle_at_the_hindered_wen_yu_slip(tmp_path, mu):
     assert r.details["instantaneous_slip"] == pytest.approx(r.expected, rel=0.15)
 
 
+@pytest.mark.parametrize("mu", [1e-3, 1e-2])
+@pytest.mark.parametrize("c0", [0.001, 0.01, 0.1, 0.3, 0.4, 0.5])
+def test_dilute_to_dense_suspensions_settle_at_the_closure(tmp_path, mu, c0):
+    # Before the particle stress had its onset band and the fraction its smoothing, the
+    # suspension settled 21 % slow at C0 = 0.3 and 19 % at 0.4 (the stress, 31 Pa at 0.5,
+    # held a graded bed whose top overran the suspension), and parcels at 0.45 moved up.
+    r = settling.run(METHOD, tmp_path, viscosity=mu, concentration=c0)
+    assert r.rel_error <= 0.03, r.summary()
+    assert sum(r.details["parcels_measured"]) > 200
+
+
+def test_settling_at_the_edge_of_the_packing_band(tmp_path):
+    # C0 = 0.55 lies 0.03 below the band in which the stress switches on; the sediment
+    # rising below at 0.58-0.6 must not be counted as suspension (it was, 5 % band: -14 %).
+    r = settling.run(METHOD, tmp_path, viscosity=1e-3, concentration=0.55)
+    assert r.rel_error <= 0.03, r.summary()
+
+
+@pytest.mark.parametrize(("mu", "c0"), [(1e-2, 0.3), (1e-3, 0.5)])
+def test_batch_sedimentation_packs_a_bed_at_close_packing(tmp_path, mu, c0):
+    from harness.checks.verify import sedimentation
+
+    r = sedimentation.run(METHOD, tmp_path, viscosity=mu, concentration=c0)
+    q = {item["name"]: item for item in r.details["quantities"]}
+    for name, item in q.items():
+        assert item["passed"], (name, item)
+    assert q["bed_rise_speed"]["tolerance"] == 0.05
+    assert q["final_bed_height"]["rel_error"] <= 0.03
+    # the bed (below half its final height) compacted to within 0.01 of close packing
+    case_dir = Path(r.case_dir)
+    grid = read_grid(case_dir)
+    alpha = read_field(case_dir, time_names(case_dir)[-1], "alphaP", grid)[:, 0]
+    bed = grid.y < 0.5 * q["final_bed_height"]["expected"]
+    assert np.median(alpha[bed]) >= 0.6 - 0.01, alpha[bed]
+    assert alpha.max() <= 0.6 + 0.02
+
+
 def test_faxen_wall_damping_rate():
     # d/w = 0.12: the two-wall drag factor is 1.137 (Happel & Brenner), so
     # tau_w = 0.37 s at 1 cP and 3.7 ms at 100 cP for the paper's sand.
@@ -58,9 +98,10 @@ def test_wall_damping_slows_the_parcels_as_predicted(tmp_path):
 
 @pytest.fixture(scope="module")
 def paper_mass(tmp_path_factory):
-    """Re = 1000 for the paper's 4 s on a coarse mesh: parcels reach the outlet."""
+    """The paper case at Re = 1000 for its 4 s on its mesh (a coarser one cannot resolve the
+    bank: 2 cm cells hold the bed's top in half of its cells): parcels reach the outlet."""
     return mass.run(
-        METHOD, tmp_path_factory.mktemp("mass"), reynolds=1000.0, end_time=4.0, cells=(50, 13)
+        METHOD, tmp_path_factory.mktemp("mass"), reynolds=1000.0, end_time=4.0, cells=(100, 25)
     )
 
 
@@ -103,9 +144,21 @@ def test_packing_guard_keeps_cells_near_close_packing(paper_mass):
     assert max_fraction.max() < 0.7
 
 
+def test_the_bank_compacts_to_close_packing(paper_mass):
+    # The bed used to stay loose (median 0.52 in a lab slot: the stress held it up); with
+    # the stress switched on only over the packing band it is packed, but never past
+    # close packing + 0.02 in the fraction the fluid sees.
+    case_dir = paper_mass.case_dir
+    grid = read_grid(case_dir)
+    alpha = read_field(case_dir, time_names(case_dir)[-1], "alphaP", grid)
+    assert metrics.bed_mask(alpha, 0.6).sum() >= 10
+    assert metrics.bed_median_fraction(alpha, 0.6) >= 0.6 - 0.03
+    assert alpha.max() <= 0.6 + 0.02
+
+
 def test_cached_dual_averaging_equals_openfoams_dual(tmp_path):
-    # cachedDual (the template's default) only caches the point volumes that dual
-    # recomputes for every average: the same arithmetic, so the same fields and parcels.
+    # cachedDual (still selectable) only caches the point volumes that dual recomputes for
+    # every average: the same arithmetic, so the same fields and parcels.
     case = paper_case(1000)
     for name, value in (("endTime", 0.5), ("writeInterval", 0.5), ("cellsX", 20), ("cellsY", 5)):
         case.set(name, value)
@@ -114,8 +167,10 @@ def test_cached_dual_averaging_equals_openfoams_dual(tmp_path):
         case_dir = render_case(case, METHOD, tmp_path / method)
         cloud = case_dir / "constant" / "kinematicCloudProperties"
         text = cloud.read_text()
-        assert "averagingMethod cachedDual;" in text
-        cloud.write_text(text.replace("averagingMethod cachedDual;", f"averagingMethod {method};"))
+        assert "averagingMethod $particleAveraging;" in text
+        cloud.write_text(
+            text.replace("averagingMethod $particleAveraging;", f"averagingMethod {method};")
+        )
         assert run_case(case_dir).ok
         runs[method] = case_dir
     grid = read_grid(runs["dual"])
@@ -147,3 +202,23 @@ def test_a_dilute_suspension_injects_parcels_and_balances(tmp_path):
     cloud = read_cloud(r.case_dir, time_names(r.case_dir)[-1])
     assert cloud.n_particle.min() < 1, "the parcels carry fractions of a particle"
     assert r.passed
+
+
+def test_cloud_in_cell_keeps_the_parcel_volume_and_basic_is_theta(tmp_path):
+    # The fraction the fluid sees holds exactly the parcels' volume, and moves smoothly: in
+    # the one-column settling box the written fraction of the suspension scatters far less
+    # than the raw per-cell count (basic, OpenFOAM's theta), whose face-by-face jumps used to
+    # make the fluid velocity spike.
+    scatter = {}
+    for averaging in ("cloudInCell", "basic"):
+        case = settling.column_case("cic", METHOD, 1e-2, 6e-4, 0.3, 0.05, 0.5)
+        case.set("particleAveraging", averaging)
+        case_dir = render_case(case, METHOD, tmp_path / averaging)
+        assert run_case(case_dir).ok
+        grid = read_grid(case_dir)
+        t = time_names(case_dir)[-1]
+        alpha = read_field(case_dir, t, "alphaP", grid)[:, 0]
+        volume = read_cloud(case_dir, t).particle_volume()
+        assert np.sum(alpha) * grid.cell_area * grid.aperture == pytest.approx(volume, rel=1e-9)
+        scatter[averaging] = float(np.std(alpha[10:30]))  # the uniform suspension's middle
+    assert scatter["cloudInCell"] < 0.5 * scatter["basic"], scatter

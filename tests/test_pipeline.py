@@ -13,7 +13,10 @@ from harness.case.render import render_case as real_render_case
 from harness.results.fields import time_names
 from harness.run import pipeline
 
-END_TIME = 0.2
+#: Long enough for the slurry to fill more than the first 5 cm cell: MP-PIC's fraction is
+#: smoothed over a cell (particleSmoothingWidth), so a front inside the first cell reads 0.
+END_TIME = 0.4
+WRITE = 0.2
 
 
 def small_case(re: float = 1000.0):
@@ -22,7 +25,7 @@ def small_case(re: float = 1000.0):
         ("cellsX", 20),
         ("cellsY", 5),
         ("endTime", END_TIME),
-        ("writeInterval", 0.1),
+        ("writeInterval", WRITE),
     ):
         case.set(name, value)
     return case
@@ -51,15 +54,15 @@ def test_results_hold_every_written_time_of_both_methods(finished_run):
     table = pd.read_csv(results / "metrics.csv")
     assert sorted(table.label.unique()) == ["MP-PIC", "concentration"]
     for label in ("MP-PIC", "concentration"):
-        assert list(table[table.label == label].time) == pytest.approx([0.1, 0.2])
-    # 0.2 s of inlet flow at 0.2 m/s: the fronts have moved about 0.04 m into the slot.
-    final = table[table.time == 0.2].set_index("label")
-    assert (final.bottom_front > 0.02).all() and (final.bottom_front < 0.2).all()
+        assert list(table[table.label == label].time) == pytest.approx([WRITE, END_TIME])
+    # X
+    final = table[table.time == END_TIME].set_index("label")
+    assert (final.bottom_front > 0.04).all() and (final.bottom_front < 0.4).all()
     # Injected volume U H w C t, from each solver's own balance.
     injected = 0.2 * 0.25 * 0.005 * 0.2 * END_TIME
     assert final.injected.to_numpy() == pytest.approx([injected, injected], rel=0.02)
     diff = pd.read_csv(results / "difference.csv")
-    assert list(diff.time) == pytest.approx([0.1, 0.2])
+    assert list(diff.time) == pytest.approx([WRITE, END_TIME])
     assert (diff.mean_abs_difference >= 0).all() and (diff.mean_abs_difference < 0.2).all()
     summary = json.loads((results / "summary.json").read_text())
     assert summary["cases"]["MP-PIC"]["parcels"] > 0
@@ -91,7 +94,7 @@ def test_a_failing_solver_is_reported_and_does_not_hide_the_other(tmp_path, monk
     monkeypatch.setattr(pipeline, "render_case", render_broken_mppic)
     outcome = pipeline.run(small_case(), out=tmp_path / "broken", quiet=True)
     assert not outcome.ok
-    status = {s.method.key: s.result for s in outcome.summaries}
+    status = {s.method.key: s.results[0] for s in outcome.summaries}
     assert status["concentration"].ok
     assert status["mppic"].status == "failed"
     assert "fracturePICFoam failed" in status["mppic"].message
@@ -112,19 +115,19 @@ def test_case_dir_reruns_the_case_as_edited(finished_run, tmp_path):
     shutil.copytree(finished_run.run_dir / "concentration", case_dir)
     params = case_dir / "constant" / "caseParameters"
     params.write_text(
-        params.read_text().replace(f"endTime             {END_TIME};", "endTime             0.3;")
+        params.read_text().replace(f"endTime             {END_TIME};", "endTime             0.6;")
     )
-    assert "endTime             0.3;" in params.read_text()
+    assert "endTime             0.6;" in params.read_text()
     out = subprocess.run(
         [sys.executable, "-m", "harness", "run", "--case-dir", str(case_dir), "--quiet"],
         capture_output=True,
         text=True,
     )
     assert out.returncode == 0, out.stdout + out.stderr
-    assert time_names(case_dir)[-1] == "0.3"
+    assert time_names(case_dir)[-1] == "0.6"
     assert (case_dir / "index.html").is_file()
     table = pd.read_csv(case_dir / "results" / "metrics.csv")
-    assert table.time.max() == pytest.approx(0.3)
+    assert table.time.max() == pytest.approx(0.6)
 
 
 def test_compare_reports_two_finished_cases(finished_run, tmp_path):

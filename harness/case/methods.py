@@ -63,7 +63,15 @@ CONCENTRATION = Method(
     # TVD (vanLeer) transport is second order on smooth data; WENO5's fifth order shows
     # only on smooth fields, and the bank's edges are not smooth
     formal_order=2.0,
-    checks=("hele-shaw", "settling", "gravity-current", "mass", "rest", "advection"),
+    checks=(
+        "hele-shaw",
+        "settling",
+        "sedimentation",
+        "gravity-current",
+        "mass",
+        "rest",
+        "advection",
+    ),
     pressure_field="p_rgh",
     kinematic_pressure=False,
     preprocessing=("setFields",),
@@ -85,7 +93,7 @@ MPPIC = Method(
     ),
     # the cell averaging of parcels is first order
     formal_order=1.0,
-    checks=("hele-shaw", "settling", "mass"),
+    checks=("hele-shaw", "settling", "sedimentation", "mass"),
     pressure_field="p",
     kinematic_pressure=True,
     lagrangian=True,

@@ -187,9 +187,11 @@ PARAMETERS: dict[str, Spec] = _specs(
     ),
     Spec(
         "packingCutoffWidth",
-        0.05,
+        0.02,
         "",
-        "settling goes smoothly to 0 over [Ccp - width, Ccp]",
+        "the packing band [Ccp - width, Ccp]: the concentration method's settling goes "
+        "smoothly to 0 over it, MP-PIC's particle stress and packing barrier switch on over "
+        "it (so a settled MP-PIC bed is at least Ccp - width dense)",
         "proppant",
         1e-6,
         0.74,
@@ -278,9 +280,11 @@ PARAMETERS: dict[str, Spec] = _specs(
     ),
     Spec(
         "particleStressPSolid",
-        100.0,
+        3.0,
         "Pa",
-        "Harris-Crighton particle stress scale",
+        "Harris-Crighton particle stress scale; the stress switches on over the packing band "
+        "and, with eps 1e-4, carries a bed's weight (100 Pa for 1 cm of sand, 2400 Pa for "
+        "25 cm) at 0.598 and 0.5999 of a 0.6 close packing",
         "mppic",
         1e-3,
         1e6,
@@ -296,7 +300,7 @@ PARAMETERS: dict[str, Spec] = _specs(
     ),
     Spec(
         "particleStressEps",
-        1e-2,
+        1e-4,
         "",
         "Harris-Crighton regularisation at packing",
         "mppic",
@@ -346,6 +350,39 @@ PARAMETERS: dict[str, Spec] = _specs(
         "mppic",
         1e-3,
         1.0,
+    ),
+    Spec(
+        "particleAveraging",
+        "cloudInCell",
+        "",
+        "how parcels make the particle volume fraction the fluid, the particle stress and "
+        "the packing barrier see: cloudInCell (each parcel spread over the cells around it "
+        "by its distance to their centres, so the fraction changes smoothly as it moves) or "
+        "basic (each parcel in its own cell; OpenFOAM's theta)",
+        "mppic",
+        choices=("cloudInCell", "basic"),
+    ),
+    Spec(
+        "particleSmoothingWidth",
+        1.0,
+        "",
+        "with cloudInCell, the width in cells of an implicit diffusion smoothing of the "
+        "fraction, (1 - (w dx)^2 laplacian) alpha_smooth = alpha (mass-conserving, "
+        "bounded; 0 = none): it damps the parcel clustering that a dense suspension "
+        "(C0 >= 0.3) otherwise grows at the grid scale",
+        "mppic",
+        0.0,
+        10.0,
+    ),
+    Spec(
+        "randomSeed",
+        0,
+        "",
+        "seed of the cloud's random numbers (injection positions, the initial parcels' "
+        "jitter): runs with different seeds are independent samples of the same MP-PIC case",
+        "mppic",
+        0,
+        1_000_000,
     ),
     # time and numerics
     Spec("endTime", 4.0, "s", "simulated time", "numerics", 1e-6, 1e6),

@@ -47,7 +47,7 @@ def initial_parcel_groups(case: Case) -> list[dict]:
     xs = (np.arange(p["cellsX"] * k) + 0.5) * sx
     ys = (np.arange(p["cellsY"] * k) + 0.5) * sy
     X, Y = np.meshgrid(xs, ys)
-    rng = np.random.default_rng(12345)
+    rng = np.random.default_rng(12345 + int(p["randomSeed"]))  # randomSeed 0: the old jitter
     X = X + rng.uniform(-0.5, 0.5, X.shape) * sx
     Y = Y + rng.uniform(-0.5, 0.5, Y.shape) * sy
     C = np.full(X.shape, p["initialConcentration"])

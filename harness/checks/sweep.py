@@ -23,6 +23,7 @@ from ..case.case import Case
 from ..report.blocks import Figure, Table, Text, fmt
 from ..report.figures import DPI, pyplot
 from ..report.page import Section, write_page
+from ..results.ensemble import CI
 from ..results.metrics import DEFINITIONS
 from .study import (
     DIFFERENCE_METRIC,
@@ -66,6 +67,21 @@ class SweepResult:
         return d
 
 
+def combined_uncertainty(table: pd.DataFrame, grid: float | None) -> np.ndarray | None:
+    """Relative uncertainty of the difference at each Re: the grid study's (one number) and
+    an ensemble's 95 % half-width over its mean (per Re), added in quadrature; None when
+    there is neither."""
+    half = f"{DIFFERENCE_METRIC}{CI}"
+    spread = (table[half] / table[DIFFERENCE_METRIC]).to_numpy() if half in table else None
+    if spread is not None and not np.isfinite(spread).any():
+        spread = None
+    if grid is None and spread is None:
+        return None
+    g = grid or 0.0
+    s = np.nan_to_num(spread) if spread is not None else 0.0
+    return np.sqrt(g**2 + s**2) * np.ones(len(table))
+
+
 def analyse_sweep(
     table: pd.DataFrame,
     threshold: float = DIFFERENCE_THRESHOLD,
@@ -76,8 +92,8 @@ def analyse_sweep(
     re, d = ok.reynolds.to_numpy(), ok[DIFFERENCE_METRIC].to_numpy()
     cross = crossing(re, d, threshold) if len(ok) else None
     band: tuple[float | None, float | None] = (None, None)
-    if relative_uncertainty is not None and len(ok):
-        u = relative_uncertainty
+    u = combined_uncertainty(ok, relative_uncertainty)
+    if u is not None and len(ok):
         # the upper curve crosses first (lower Re), the lower one last
         band = (crossing(re, d * (1 + u), threshold), crossing(re, d * (1 - u), threshold))
     failed = [float(r) for r in table.reynolds[table[DIFFERENCE_METRIC].isna()]]
@@ -89,7 +105,8 @@ def draw(result: SweepResult, path: Path) -> Path:
     fig, ax = plt.subplots(figsize=(6.5, 4))
     t = result.table.dropna(subset=[DIFFERENCE_METRIC]).sort_values("reynolds")
     d = t[DIFFERENCE_METRIC].to_numpy()
-    err = d * result.relative_uncertainty if result.relative_uncertainty is not None else None
+    u = combined_uncertainty(t, result.relative_uncertainty)
+    err = d * u if u is not None else None
     ax.errorbar(
         t.reynolds,
         d,
@@ -207,8 +224,9 @@ def sweep(
     relative_uncertainty: float | None = None,
     uncertainty_source: str = "",
     threshold: float = DIFFERENCE_THRESHOLD,
+    seeds: int = 1,
 ) -> tuple[SweepResult, Path]:
-    outcomes = run_reynolds(base, reynolds, out_dir, quiet, watchdog)
+    outcomes = run_reynolds(base, reynolds, out_dir, quiet, watchdog, seeds)
     rows = []
     for re, outcome in outcomes.items():
         rows.append({"reynolds": re, **final_difference(outcome.run_dir)})
@@ -222,7 +240,12 @@ def sweep(
         )
     elif not uncertainty_source:
         uncertainty_source = "given"
-    if relative_uncertainty:
+    if seeds > 1:
+        uncertainty_source += (
+            f"{'; ' if uncertainty_source else ''}the {seeds}-seed "
+            "ensembles' 95 % half-widths, in quadrature"
+        )
+    if relative_uncertainty or seeds > 1:
         result = analyse_sweep(table, threshold, relative_uncertainty, uncertainty_source)
     return result, write(result, out_dir, f"Reynolds sweep: {base.name}")
 

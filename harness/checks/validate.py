@@ -1,5 +1,8 @@
-"""`harness validate`: every verification check for both methods, a grid-convergence study
-of the key metrics (observed order and Roache's GCI), and the paper-reproduction table.
+"""`harness validate`: every verification check for both methods (dense settling and batch
+sedimentation included), a grid-convergence study of the key metrics (observed order and
+Roache's GCI), MP-PIC's own grid study with the parcels refined with the cells (beside one
+with fixed parcels per cell), a time-step study, and the paper-reproduction table with the
+MP-PIC runs as seed ensembles (95 % confidence intervals).
 Writes validation.json, index.html and report.md; a check that misses its tolerance makes the
 command exit non-zero.
 
@@ -16,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import pandas as pd
 
 from .. import paper
 from ..case.case import paper_case
@@ -23,10 +27,32 @@ from ..case.methods import CONCENTRATION, KEYS, METHODS, MPPIC
 from ..errors import HarnessError
 from ..report.blocks import Table, Text, fmt
 from ..report.page import Section, write_page
-from .study import DIFFERENCE_METRIC, GRIDS, final_difference, grid_study, run_reynolds
+from ..results.ensemble import CI
+from .study import (
+    DIFFERENCE_METRIC,
+    GRIDS,
+    final_difference,
+    grid_study,
+    run_reynolds,
+    time_step_study,
+)
 from .verify import check_module
 
 END_TIME = {"full": 4.0, "quick": 1.0}
+#: MP-PIC seeds of the paper runs: the ensemble's 95 % confidence intervals.
+SEEDS = {"full": 5, "quick": 2}
+#: Dense suspensions (settling) and batch sedimentation, by mode: (viscosity, C0).
+DENSE = {"full": [(1e-3, 0.4), (1e-2, 0.5)], "quick": [(1e-2, 0.4)]}
+SEDIMENTATION = {"full": [(1e-2, 0.2), (1e-3, 0.45)], "quick": [(1e-2, 0.3)]}
+#: The MP-PIC grid study that refines the parcels with the cells: parcels per cell grow like
+#: refinement^2 (PARCEL_EXPONENT), so a cell's parcel noise 1/sqrt(N) falls like h, as fast
+#: as the averaging's first-order error; beside it the same grids with fixed parcels per cell.
+MPPIC_GRIDS = {"full": [(108, 27), (72, 18), (48, 12)], "quick": [(36, 9), (24, 6), (16, 4)]}
+PARCEL_EXPONENT = 2.0
+#: The time-step study: the paper case at Re 1000 on this grid at deltaT, /2, /4.
+TIME_STEP_GRID = {"full": (100, 25), "quick": (32, 8)}
+#: GCI targets of the refined-parcels MP-PIC study (enforced in full mode).
+MPPIC_GCI_TARGET = {"bank_height_mean": 0.10, "bank_area": 0.10}
 #: Paper runs for the reproduction table (Re 10, 100, 1000).
 PAPER_RUN: dict[str, dict[str, Any]] = {
     "full": {"end_time": 4.0, "cells": (100, 25)},
@@ -84,6 +110,12 @@ def check_list(mode: str) -> list[tuple[str, str, dict[str, Any]]]:
     ]
     for mu in (1e-2,) if quick else (1e-3, 1e-2, 1e-1):
         checks += [("settling", c, {"viscosity": mu}), ("settling", m, {"viscosity": mu})]
+    for mu, c0 in DENSE[mode]:
+        options = {"viscosity": mu, "concentration": c0}
+        checks += [("settling", c, options), ("settling", m, options)]
+    for mu, c0 in SEDIMENTATION[mode]:
+        options = {"viscosity": mu, "concentration": c0}
+        checks += [("sedimentation", c, options), ("sedimentation", m, options)]
     checks += [
         ("mass", c, {"end_time": 1.0} if quick else {}),
         ("mass", m, {"end_time": 1.0, "cells": (50, 13)} if quick else {}),
@@ -101,6 +133,22 @@ def run_checks(mode: str, workdir: Path) -> list[Row]:
         folder = workdir / f"{name}-{method}-{len(rows)}"
         try:
             r = check_module(name).run(method, folder, **kwargs)
+            quantities = r.details.get("quantities")
+            if quantities:  # one row per quantity (sedimentation)
+                rows += [
+                    Row(
+                        "verification",
+                        f"{label}: {q['name']}",
+                        q["measured"],
+                        q["expected"],
+                        q["rel_error"],
+                        q["tolerance"],
+                        bool(q["passed"]),
+                        r.details.get("construction", ""),
+                    )
+                    for q in quantities
+                ]
+                continue
             rows.append(
                 Row(
                     "verification",
@@ -132,7 +180,7 @@ def run_checks(mode: str, workdir: Path) -> list[Row]:
 # ------------------------------------------------------------------ paper reproduction
 
 
-def paper_rows(mode: str, out_dir: Path, quiet: bool, watchdog: float) -> list[Row]:
+def paper_rows(mode: str, out_dir: Path, quiet: bool, watchdog: float, seeds: int = 1) -> list[Row]:
     rows = []
     tolerance = paper.SETTLING_TOLERANCE
     for re, speed in paper.SETTLING_SPEED.items():
@@ -158,8 +206,9 @@ def paper_rows(mode: str, out_dir: Path, quiet: bool, watchdog: float) -> list[R
     base.set("cellsY", setup["cells"][1])
     base.name = "paper"
     reynolds = sorted(paper.REYNOLDS)
-    outcomes = run_reynolds(base, reynolds, out_dir, quiet, watchdog)
+    outcomes = run_reynolds(base, reynolds, out_dir, quiet, watchdog, seeds)
     diffs = {re: final_difference(o.run_dir) for re, o in outcomes.items()}
+    rows += ensemble_rows(outcomes, diffs, seeds)
     case_ii = paper.CASE_II
     t_end = setup["end_time"]
     at = f"at {t_end:g} s" + (
@@ -241,6 +290,117 @@ def paper_rows(mode: str, out_dir: Path, quiet: bool, watchdog: float) -> list[R
     return rows
 
 
+def ensemble_rows(
+    outcomes: dict[float, Any], diffs: dict[float, dict[str, Any]], seeds: int
+) -> list[Row]:
+    """The paper runs' MP-PIC ensembles: each Re's bank height and method difference with
+    its 95 % half-width (reported), and one check that the seeds give distinct samples
+    (a zero spread means every member ran the same random numbers)."""
+    if seeds < 2:
+        return []
+    rows = []
+    spreads = []
+    label = MPPIC.label
+    for re, outcome in outcomes.items():
+        final = pd.read_csv(Path(outcome.run_dir) / "results" / "metrics.csv")
+        final = final[final.label == label]
+        last = final[final.time == final.time.max()].iloc[0] if len(final) else None
+        for metric, source in (
+            ("bank_height_mean", last),
+            (DIFFERENCE_METRIC, diffs.get(re, {})),
+        ):
+            mean = None if source is None else source.get(metric)
+            half = None if source is None else source.get(f"{metric}{CI}")
+            if half is not None and np.isfinite(half):
+                spreads.append(half)
+            rows.append(
+                Row(
+                    "ensemble",
+                    f"Re {re:g}, {metric.replace('_', ' ')} ({label} {seeds} seeds)",
+                    mean,
+                    None,
+                    None,
+                    None,
+                    None,
+                    "" if half is None else f"95 % CI +- {fmt(half)}",
+                )
+            )
+    rows.append(
+        Row(
+            "ensemble",
+            f"the {seeds} seeds give distinct samples (some 95 % half-width > 0)",
+            max(spreads) if spreads else None,
+            "> 0",
+            None,
+            None,
+            bool(spreads) and max(spreads) > 0,
+            "",
+        )
+    )
+    return rows
+
+
+def mppic_grid_rows(mode: str, out_dir: Path, quiet: bool, watchdog: float) -> list[Row]:
+    """The MP-PIC grid study with refined parcels (GCI targets in full mode) and, beside it,
+    with fixed parcels per cell (reported)."""
+    base = paper_case(1000)
+    base.name = "mppic-grid"
+    rows = []
+    for exponent, folder in ((PARCEL_EXPONENT, "refined-parcels"), (0.0, "fixed-parcels")):
+        study = grid_study(
+            base,
+            MPPIC_GRIDS[mode],
+            END_TIME[mode],
+            out_dir / folder,
+            quiet,
+            watchdog,
+            parcel_exponent=exponent,
+            methods=(MPPIC.key,),
+        )
+        for g in study:
+            target = MPPIC_GCI_TARGET.get(g["metric"]) if exponent else None
+            gci_fine = g.get("gci_fine")
+            enforced = target is not None and mode == "full"
+            rows.append(
+                Row(
+                    "mppic-grid",
+                    f"{g['metric']}: GCI, parcels per cell x refinement^{exponent:g}",
+                    gci_fine,
+                    None,
+                    None,
+                    target,
+                    (gci_fine is not None and gci_fine <= target) if enforced else None,
+                    f"values {', '.join(fmt(x) for x in g.get('values', []))}; observed p "
+                    f"{fmt(g.get('observed_order'))}{'' if enforced else '; reported'}"
+                    + (f"; {g['note']}" if g.get("note") else ""),
+                )
+            )
+    return rows
+
+
+def time_step_rows(mode: str, out_dir: Path, quiet: bool, watchdog: float) -> list[Row]:
+    """Both methods at the paper's deltaT, deltaT/2 and deltaT/4: observed order and GCI of
+    each key metric (reported)."""
+    base = paper_case(1000)
+    base.name = "time-step"
+    base.set("cellsX", TIME_STEP_GRID[mode][0])
+    base.set("cellsY", TIME_STEP_GRID[mode][1])
+    return [
+        Row(
+            "time-step",
+            f"{g['method']} {g['metric']}: GCI over deltaT, /2, /4",
+            g.get("gci_fine"),
+            None,
+            None,
+            None,
+            None,
+            f"values {', '.join(fmt(x) for x in g.get('values', []))}; observed p "
+            f"{fmt(g.get('observed_order'))}" + (f"; {g['note']}" if g.get("note") else ""),
+        )
+        for g in time_step_study(base, END_TIME[mode], out_dir, quiet, watchdog)
+    ]
+
+
 # ------------------------------------------------------------------ report
 
 
@@ -254,6 +414,9 @@ def write(v: Validation, out_dir: Path) -> Path:
     for section, title in (
         ("verification", "Verification checks"),
         ("paper", "Paper reproduction (Zeng & Li 2020)"),
+        ("ensemble", "MP-PIC ensembles of the paper runs"),
+        ("mppic-grid", "MP-PIC grid convergence, parcels refined with the cells"),
+        ("time-step", "Time-step convergence (both methods)"),
     ):
         rows = [r for r in v.rows if r.section == section]
         secs.append(
@@ -334,9 +497,14 @@ def write(v: Validation, out_dir: Path) -> Path:
 
 
 def validate(
-    out_dir: Path, quick: bool = False, quiet: bool = True, watchdog: float = 300.0
+    out_dir: Path,
+    quick: bool = False,
+    quiet: bool = True,
+    watchdog: float = 300.0,
+    seeds: int | None = None,
 ) -> tuple[Validation, Path]:
     mode = "quick" if quick else "full"
+    seeds = SEEDS[mode] if seeds is None else seeds
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     start = time.monotonic()
@@ -351,7 +519,17 @@ def validate(
     except HarnessError as exc:
         v.rows.append(Row("grid", "grid study", None, None, None, None, False, str(exc)))
     try:
-        v.rows += paper_rows(mode, out_dir / "paper", quiet, watchdog)
+        v.rows += mppic_grid_rows(mode, out_dir / "mppic-grid-study", quiet, watchdog)
+    except HarnessError as exc:
+        v.rows.append(
+            Row("mppic-grid", "MP-PIC grid study", None, None, None, None, False, str(exc))
+        )
+    try:
+        v.rows += time_step_rows(mode, out_dir / "time-step-study", quiet, watchdog)
+    except HarnessError as exc:
+        v.rows.append(Row("time-step", "time-step study", None, None, None, None, False, str(exc)))
+    try:
+        v.rows += paper_rows(mode, out_dir / "paper", quiet, watchdog, seeds)
     except HarnessError as exc:
         v.rows.append(Row("paper", "paper runs", None, None, None, None, False, str(exc)))
     except Exception:

@@ -9,6 +9,7 @@ from typing import Any
 
 import numpy as np
 
+from ..results.ensemble import CI
 from ..results.store import Results
 from .blocks import fmt
 
@@ -20,8 +21,10 @@ CAPTIONS = {
     "fields": "Particle volume fraction, one row per method, columns nearest t = 1, 2, 3, 4 s "
     "(blue: fluid, white: suspension, red: bank), as the paper's Figures 3-5.",
     "difference": "Difference of the two methods' fractions at common times.",
-    "fronts": "Slurry fronts against time: solid = top front, dashed = bottom front.",
-    "bank_profile": "Bank height along the slot at each method's final time.",
+    "fronts": "Slurry fronts against time: solid = top front, dashed = bottom front; shaded, "
+    "the 95 % confidence band of an ensemble's mean.",
+    "bank_profile": "Bank height along the slot at each method's final time: steps, the bank "
+    "cells per column; lines, the area-equivalent packed height.",
 }
 
 
@@ -162,6 +165,15 @@ def draw_difference(res: Results, path: Path) -> Path | None:
     return save(plt, fig, path)
 
 
+def _band(ax: Any, df: Any, x: str, key: str, colour: Any) -> None:
+    """An ensemble's 95 % confidence band around its mean, where the table has one."""
+    half = f"{key}{CI}"
+    if half in df and np.isfinite(df[half]).any():
+        ax.fill_between(
+            df[x], df[key] - df[half], df[key] + df[half], color=colour, alpha=0.2, linewidth=0
+        )
+
+
 def draw_fronts(res: Results, path: Path) -> Path | None:
     """Top (solid) and bottom (dashed) slurry fronts against time, one colour per label."""
     series = [(lb, res.rows_for(res.metrics, lb)) for lb in res.labels]
@@ -174,6 +186,8 @@ def draw_fronts(res: Results, path: Path) -> Path | None:
         colour = _colour(res, label)
         ax.plot(df["time"], df["top_front"], "-", color=colour, label=f"{label}, top")
         ax.plot(df["time"], df["bottom_front"], "--", color=colour, label=f"{label}, bottom")
+        for key in ("top_front", "bottom_front"):
+            _band(ax, df, "time", key, colour)
     ax.set_xlabel("t [s]")
     ax.set_ylabel("front position x [m]")
     ax.set_ylim(0, float(res.grid.get("length", ax.get_ylim()[1])) * 1.02)
@@ -192,20 +206,34 @@ def draw_bank_profile(res: Results, path: Path) -> Path | None:
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(8, 3.2), layout="constrained")
     for label, df in series:
-        # heights are per cell column: steps show the cells, not a smoothed line
+        colour = _colour(res, label)
+        # the cell count per column as steps (the cells), the area-equivalent height as a line
         ax.plot(
             df["x"],
             df["height"],
             "-",
             drawstyle="steps-mid",
-            color=_colour(res, label),
-            label=f"{label}{_final_time_suffix(res, label)}",
+            color=colour,
+            alpha=0.5,
+            label=f"{label}, bank cells{_final_time_suffix(res, label)}",
         )
+        if "height_equivalent" in df:
+            ax.plot(
+                df["x"],
+                df["height_equivalent"],
+                "-",
+                color=colour,
+                label=f"{label}, area-equivalent",
+            )
+            _band(ax, df, "x", "height_equivalent", colour)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("bank height [m]")
     if "length" in res.grid:
         ax.set_xlim(0, float(res.grid["length"]))
-    top = max(float(df["height"].max()) for _, df in series)
+    top = max(
+        float(df[[c for c in ("height", "height_equivalent") if c in df]].max().max())
+        for _, df in series
+    )
     ax.set_ylim(0, max(top * 1.15, 1e-3) if not math.isnan(top) else 1.0)
     ax.grid(alpha=0.3)
     ax.legend()

@@ -11,6 +11,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
+from ..results.ensemble import CI
 from ..results.store import Results, load_results
 from .blocks import Block, Definitions, Failure, Figure, Note, Table, Text, fmt
 from .figures import CAPTIONS, draw_figures
@@ -23,6 +26,9 @@ METRIC_COLUMNS = {
     "bank_area": ("bank area", "m²"),
     "bank_height_max": ("bank height, max", "m"),
     "bank_height_mean": ("bank height, mean", "m"),
+    "bank_height_equivalent_max": ("bank height (area-equivalent), max", "m"),
+    "bank_height_equivalent_mean": ("bank height (area-equivalent), mean", "m"),
+    "bed_median_fraction": ("settled bed, median particle fraction", "-"),
     "bank_upstream_slope": ("bank upstream slope dh/dx", "-"),
     "bank_downstream_slope": ("bank downstream slope dh/dx", "-"),
     "suspended_area": ("suspended area", "m²"),
@@ -39,8 +45,17 @@ DIFFERENCE_COLUMNS = {
 }
 
 
+def _with_band(row: Any, column: str) -> str:
+    """A value, with its ensemble's 95 % half-width when the table has one."""
+    half = row.get(f"{column}{CI}")
+    if half is None or not np.isfinite(half):
+        return fmt(row.get(column))
+    return f"{fmt(row.get(column))} ± {fmt(half)}"
+
+
 def metrics_table(res: Results) -> Table | None:
-    """The final-time row per label, one metric per line so the labels sit side by side."""
+    """The final-time row per label, one metric per line so the labels sit side by side
+    (an ensemble's mean ± the half-width of its 95 % confidence interval)."""
     finals = {
         lb: res.rows_for(res.metrics, lb).iloc[-1]
         for lb in res.labels
@@ -50,7 +65,7 @@ def metrics_table(res: Results) -> Table | None:
         return None
     rows = [["t [s]"] + [fmt(r["time"]) for r in finals.values()]]
     for col, (name, unit) in METRIC_COLUMNS.items():
-        rows.append([f"{name} [{unit}]"] + [fmt(r.get(col)) for r in finals.values()])
+        rows.append([f"{name} [{unit}]"] + [_with_band(r, col) for r in finals.values()])
     return Table(["quantity [unit]"] + list(finals), rows)
 
 
@@ -59,7 +74,7 @@ def difference_table(res: Results) -> Table | None:
         return None
     last = res.difference.sort_values("time").iloc[-1]
     header = ["t [s]"] + [f"{name} [{unit}]" for name, unit in DIFFERENCE_COLUMNS.values()]
-    return Table(header, [[fmt(last["time"])] + [fmt(last.get(c)) for c in DIFFERENCE_COLUMNS]])
+    return Table(header, [[fmt(last["time"])] + [_with_band(last, c) for c in DIFFERENCE_COLUMNS]])
 
 
 def paper_table(res: Results) -> Table | None:

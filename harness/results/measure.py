@@ -9,6 +9,10 @@ import pandas as pd
 from ..errors import HarnessError
 from . import metrics
 from .casedata import CaseData
+from .ensemble import Ensemble, aggregate
+
+#: A case measured: one run, or an ensemble of runs differing in their seed.
+Measured = CaseData | Ensemble
 
 
 def balance_at(data: CaseData, t: float) -> tuple[float, float]:
@@ -27,8 +31,11 @@ def balance_at(data: CaseData, t: float) -> tuple[float, float]:
     return injected, float(row[columns.error]) / float(row[columns.injected])
 
 
-def measure_case(data: CaseData) -> pd.DataFrame:
-    """One row per written time: every metric of metrics.measure, injected, balance error."""
+def measure_case(data: Measured) -> pd.DataFrame:
+    """One row per written time: every metric of metrics.measure, injected, balance error
+    (for an ensemble: the members' means and 95 % half-widths)."""
+    if isinstance(data, Ensemble):
+        return aggregate([measure_case(m) for m in data.finished], data.label)
     grid = data.require_grid()
     rows = []
     for t, c in data.fractions.items():
@@ -39,7 +46,7 @@ def measure_case(data: CaseData) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def check_comparable(a: CaseData, b: CaseData) -> None:
+def check_comparable(a: Measured, b: Measured) -> None:
     """Two cases can be compared cell by cell: the same grid, named where it differs."""
     ga, gb = a.require_grid(), b.require_grid()
     differ = [
@@ -55,9 +62,14 @@ def check_comparable(a: CaseData, b: CaseData) -> None:
         )
 
 
-def difference_table(a: CaseData, b: CaseData) -> pd.DataFrame:
-    """metrics.difference at every time both cases wrote."""
+def difference_table(a: Measured, b: Measured) -> pd.DataFrame:
+    """metrics.difference at every time both cases wrote (against an ensemble: the mean
+    over its members, each compared with the other case, and the 95 % half-width)."""
     check_comparable(a, b)
+    if isinstance(b, Ensemble):
+        return aggregate([difference_table(a, m) for m in b.finished], "").drop(columns="label")
+    if isinstance(a, Ensemble):
+        return aggregate([difference_table(m, b) for m in a.finished], "").drop(columns="label")
     rows = []
     for t in a.times:
         match = [u for u in b.times if np.isclose(float(u), float(t))]

@@ -16,6 +16,9 @@ BANK_FRACTION = 0.9
 SLURRY_FRACTION = 0.5
 #: The top and bottom fronts are averaged over this fraction of the slot height (>= 1 row).
 FRONT_BAND = 0.1
+#: The area-equivalent bank height of a column counts the cells from the bottom up while
+#: their fraction is at least this fraction of close packing.
+EQUIVALENT_FRACTION = 0.5
 #: A bank face is fitted where the column height lies in this range of the crest height.
 FACE_RANGE = (0.1, 0.9)
 #: Half-width (cells) of the box average behind the smoothed difference: MP-PIC's cell
@@ -32,8 +35,15 @@ DEFINITIONS = {
     f"between cells), averaged over the rows in the top {FRONT_BAND:.0%} of the slot",
     "bottom_front": f"the same over the rows in the bottom {FRONT_BAND:.0%} (bank cells count "
     f"as slurry)",
-    "bank_height": "bank cells in a column times the cell height [m] (area-equivalent)",
+    "bank_height": "bank cells in a column times the cell height [m] (a cell count)",
+    "bank_height_equivalent": f"the packed height of a column [m]: the sum of fraction/close "
+    f"packing x cell height over its cells from the bottom up while the fraction is at least "
+    f"{EQUIVALENT_FRACTION:g} x close packing (below cell resolution: a loose or partly filled "
+    f"top cell counts by how full it is)",
     "bank_area": "area of the bank cells [m2]",
+    "bed_median_fraction": "median particle fraction of the settled bed: the cells of each "
+    "column's area-equivalent stack below its top cell (the top one is partly filled); a bed "
+    "compacted under its weight sits near close packing, a loose one well below",
     "bank_upstream_slope": f"dh/dx of a straight-line fit to the bank height upstream of its "
     f"crest, where h is {FACE_RANGE[0]:.0%}-{FACE_RANGE[1]:.0%} of the crest",
     "bank_downstream_slope": "the same downstream of the crest (negative: the height falls)",
@@ -74,6 +84,29 @@ def suspended_mask(c: np.ndarray, threshold: float, close_packing: float) -> np.
 def bank_height_profile(c: np.ndarray, grid: Grid, close_packing: float) -> np.ndarray:
     """Bank height [m] of each column (x)."""
     return bank_mask(c, close_packing).sum(axis=0) * grid.dy
+
+
+def equivalent_height_profile(c: np.ndarray, grid: Grid, close_packing: float) -> np.ndarray:
+    """Area-equivalent bank height [m] of each column (DEFINITIONS)."""
+    full = np.minimum(c / close_packing, 1.0)
+    dense = c >= EQUIVALENT_FRACTION * close_packing
+    # cells below the first non-dense cell of each column, counted from the bottom (row 0)
+    contiguous = np.cumprod(dense, axis=0).astype(bool)
+    return np.where(contiguous, full, 0.0).sum(axis=0) * grid.dy
+
+
+def bed_mask(c: np.ndarray, close_packing: float) -> np.ndarray:
+    """The settled bed's cells (DEFINITIONS["bed_median_fraction"])."""
+    dense = c >= EQUIVALENT_FRACTION * close_packing
+    contiguous = np.cumprod(dense, axis=0).astype(bool)
+    below_top = np.zeros_like(contiguous)
+    below_top[:-1] = contiguous[:-1] & contiguous[1:]
+    return below_top
+
+
+def bed_median_fraction(c: np.ndarray, close_packing: float) -> float:
+    bed = bed_mask(c, close_packing)
+    return float(np.median(c[bed])) if bed.any() else float("nan")
 
 
 def inventory(c: np.ndarray, grid: Grid, aperture: np.ndarray | float | None = None) -> float:
@@ -132,6 +165,7 @@ def measure(
 ) -> dict[str, float]:
     """Every per-time metric of one field."""
     height = bank_height_profile(c, grid, close_packing)
+    equivalent = equivalent_height_profile(c, grid, close_packing)
     up, down = bank_slopes(height, grid)
     return {
         "top_front": front(c, grid, threshold, "top"),
@@ -139,6 +173,9 @@ def measure(
         "bank_area": float(bank_mask(c, close_packing).sum() * grid.cell_area),
         "bank_height_max": float(height.max()),
         "bank_height_mean": float(height.mean()),
+        "bank_height_equivalent_max": float(equivalent.max()),
+        "bank_height_equivalent_mean": float(equivalent.mean()),
+        "bed_median_fraction": bed_median_fraction(c, close_packing),
         "bank_upstream_slope": up,
         "bank_downstream_slope": down,
         "suspended_area": float(suspended_mask(c, threshold, close_packing).sum() * grid.cell_area),

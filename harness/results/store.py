@@ -27,8 +27,8 @@ from .. import paper
 from ..errors import HarnessError
 from ..toolchain import Toolchain
 from . import metrics
-from .casedata import CaseData
-from .measure import difference_table, measure_case
+from .ensemble import Ensemble, aggregate
+from .measure import Measured, difference_table, measure_case
 
 
 def versions() -> dict[str, str]:
@@ -51,7 +51,48 @@ def _json_default(value: Any) -> Any:
     raise TypeError(f"not JSON serialisable: {type(value).__name__}")
 
 
-def write_results(cases: list[CaseData], out_dir: Path, title: str) -> pd.DataFrame:
+def _profile(c: Measured) -> pd.DataFrame:
+    """The bank height along the slot at the final time (an ensemble: mean and 95 %)."""
+    if isinstance(c, Ensemble):
+        return aggregate([_profile(m) for m in c.finished], c.label, keys=("x",))
+    grid, last = c.require_grid(), c.fractions[c.times[-1]]
+    return pd.DataFrame(
+        {
+            "label": c.label,
+            "x": grid.x,
+            "height": metrics.bank_height_profile(last, grid, c.close_packing),
+            "height_equivalent": metrics.equivalent_height_profile(last, grid, c.close_packing),
+        }
+    )
+
+
+def _case_summary(c: Measured) -> dict[str, Any]:
+    entry: dict[str, Any] = {
+        "case_dir": str(c.case_dir),
+        "method": c.method.key,
+        "solver": c.method.solver,
+        "status": c.status,
+        "message": c.message,
+        "log_tail": c.log_tail,
+        "runtime_s": c.runtime_s,
+        "parcels": c.parcels,
+    }
+    if isinstance(c, Ensemble):
+        entry["seeds"] = c.seeds
+        entry["members"] = [
+            {
+                "seed": seed,
+                "case_dir": str(m.case_dir),
+                "status": m.status,
+                "message": m.message,
+                "parcels": m.parcels,
+            }
+            for seed, m in zip(c.seeds, c.members, strict=True)
+        ]
+    return entry
+
+
+def write_results(cases: list[Measured], out_dir: Path, title: str) -> pd.DataFrame:
     """Measure, compare and write out_dir/results/; returns the metrics table written."""
     if not cases:
         raise HarnessError("nothing to compare")
@@ -72,22 +113,11 @@ def write_results(cases: list[CaseData], out_dir: Path, title: str) -> pd.DataFr
         difference_table(*finished).to_csv(results / "difference.csv", index=False)
     else:
         (results / "difference.csv").unlink(missing_ok=True)
-    profiles = [
-        pd.DataFrame(
-            {
-                "label": c.label,
-                "x": c.require_grid().x,
-                "height": metrics.bank_height_profile(
-                    c.fractions[c.times[-1]], c.require_grid(), c.close_packing
-                ),
-            }
-        )
-        for c in finished
-    ]
+    profiles = [_profile(c) for c in finished]
     (
         pd.concat(profiles, ignore_index=True)
         if profiles
-        else pd.DataFrame(columns=["label", "x", "height"])
+        else pd.DataFrame(columns=["label", "x", "height", "height_equivalent"])
     ).to_csv(results / "bank_profile.csv", index=False)
     arrays: dict[str, Any] = {f"{c.label}@{t}": c.fractions[t] for c in finished for t in c.times}
     np.savez_compressed(results / "fields.npz", **arrays)
@@ -98,19 +128,7 @@ def write_results(cases: list[CaseData], out_dir: Path, title: str) -> pd.DataFr
         "title": title,
         "created": clock.strftime("%Y-%m-%dT%H:%M:%S%z"),
         "labels": labels,
-        "cases": {
-            c.label: {
-                "case_dir": str(c.case_dir),
-                "method": c.method.key,
-                "solver": c.method.solver,
-                "status": c.status,
-                "message": c.message,
-                "log_tail": c.log_tail,
-                "runtime_s": c.runtime_s,
-                "parcels": c.parcels,
-            }
-            for c in cases
-        },
+        "cases": {c.label: _case_summary(c) for c in cases},
         "parameters": {**params, "reynolds": paper.reynolds_of(params)},
         "grid": {
             "length": grid.length,

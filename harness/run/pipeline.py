@@ -4,6 +4,7 @@ reruns of cases as they are on disk."""
 
 from __future__ import annotations
 
+import copy
 import os
 import threading
 import time
@@ -14,6 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TypeVar
 
+import numpy as np
 import pandas as pd
 
 from ..case.case import REPO_ROOT, Case
@@ -23,7 +25,8 @@ from ..errors import HarnessError
 from ..folders import claim, existing, release
 from ..report.run_report import build_report
 from ..results.casedata import load, method_of
-from ..results.measure import final_row
+from ..results.ensemble import CI, Ensemble
+from ..results.measure import Measured, final_row
 from ..results.store import write_results
 from ..toolchain import Toolchain
 from .progress import ProgressDisplay
@@ -38,28 +41,44 @@ def default_run_dir(case: Case) -> Path:
 
 @dataclass
 class MethodSummary:
-    """A method's outcome and its final state, for the terminal."""
+    """A method's outcome (every run of it: one, or an ensemble's members) and its final
+    state, for the terminal."""
 
     method: Method
-    result: RunResult
+    results: list[RunResult]
     final: pd.Series | None = None
     parcels: int | None = None
 
+    @property
+    def ok(self) -> bool:
+        return all(r.ok for r in self.results)
+
     def lines(self) -> list[str]:
-        r = self.result
-        out = [f"{self.method.key}: {r.status} in {r.elapsed:.1f} s ({r.case_dir})"]
-        if r.ok and self.final is not None:
+        runs = self.results
+        elapsed = sum(r.elapsed for r in runs)
+        status = "ok" if self.ok else next(r.status for r in runs if not r.ok)
+        where = runs[0].case_dir if len(runs) == 1 else runs[0].case_dir.parent
+        seeds = f", {len(runs)} seeds" if len(runs) > 1 else ""
+        out = [f"{self.method.key}: {status} in {elapsed:.1f} s{seeds} ({where})"]
+        if self.ok and self.final is not None:
             f = self.final
+
+            def show(key: str, form: str) -> str:
+                half = f.get(f"{key}{CI}")
+                band = f" +- {half:{form}}" if half is not None and np.isfinite(half) else ""
+                return f"{f[key]:{form}}{band}"
+
             parcels = f", {self.parcels} parcels" if self.parcels is not None else ""
             out.append(
-                f"  t = {f['time']:g} s: proppant {f['inventory']:.4e} m^3, max "
-                f"particle fraction {f['max_fraction']:.3f}, bank height max "
-                f"{f['bank_height_max']:.4f} m, mean {f['bank_height_mean']:.4f} m"
+                f"  t = {f['time']:g} s: proppant {show('inventory', '.4e')} m^3, max "
+                f"particle fraction {show('max_fraction', '.3f')}, bank height max "
+                f"{show('bank_height_max', '.4f')} m, mean {show('bank_height_mean', '.4f')} m"
                 f"{parcels}"
             )
-        elif not r.ok:
-            out.append("  " + r.message)
-            out.extend("  | " + line for line in r.log_tail)
+        for r in runs:
+            if not r.ok:
+                out.append("  " + r.message)
+                out.extend("  | " + line for line in r.log_tail)
         return out
 
 
@@ -72,7 +91,7 @@ class RunOutcome:
 
     @property
     def ok(self) -> bool:
-        return all(s.result.ok for s in self.summaries)
+        return all(s.ok for s in self.summaries)
 
     def lines(self) -> list[str]:
         out = [line for s in self.summaries for line in s.lines()]
@@ -129,22 +148,36 @@ def _run_with_display(
 def analyse(
     case_dirs: dict[str, Path], results: dict[str, RunResult], out_dir: Path, title: str
 ) -> RunOutcome:
-    """Read, measure, compare and report finished cases (keyed by method) into out_dir; a
-    failure here keeps every computed result on disk and is reported in the outcome."""
-    summaries = {k: MethodSummary(METHODS[k], results[k]) for k in case_dirs}
+    """Read, measure, compare and report finished cases into out_dir: the cases of one
+    method are its ensemble's members (one case: no ensemble). A failure here keeps every
+    computed result on disk and is reported in the outcome."""
+    by_method: dict[str, list[str]] = {}
+    for folder, path in case_dirs.items():
+        by_method.setdefault(method_of(path).key, []).append(folder)
+    summaries = {
+        k: MethodSummary(METHODS[k], [results[f] for f in folders])
+        for k, folders in by_method.items()
+    }
     try:
-        cases = [
-            load(
-                d,
-                status=results[k].status,
-                message=results[k].message,
-                log_tail=results[k].log_tail,
-                runtime_s=results[k].elapsed,
-            )
-            for k, d in case_dirs.items()
-        ]
+        cases: list[Measured] = []
+        for key, folders in by_method.items():
+            members = [
+                load(
+                    case_dirs[f],
+                    status=results[f].status,
+                    message=results[f].message,
+                    log_tail=results[f].log_tail,
+                    runtime_s=results[f].elapsed,
+                )
+                for f in folders
+            ]
+            if len(members) == 1:
+                cases.append(members[0])
+            else:
+                seeds = [int(m.params.get("randomSeed", 0)) for m in members]
+                cases.append(Ensemble(METHODS[key].label, members, seeds))
         table = write_results(cases, out_dir, title)
-        for key, data in zip(case_dirs, cases, strict=True):
+        for key, data in zip(by_method, cases, strict=True):
             summaries[key].final = final_row(table, data.label) if data.ok else None
             summaries[key].parcels = data.parcels
         return RunOutcome(Path(out_dir), list(summaries.values()), build_report(out_dir))
@@ -152,6 +185,21 @@ def analyse(
         return RunOutcome(
             Path(out_dir), list(summaries.values()), None, f"{type(exc).__name__}: {exc}"
         )
+
+
+def member_cases(case: Case, method: str, seeds: int) -> dict[str, Case]:
+    """Folder name -> case of one method: the case itself, or one per seed s0 .. s0 +
+    seeds - 1 for a Lagrangian method, s0 the case's randomSeed (so the first member is the
+    single run's)."""
+    if seeds <= 1 or not METHODS[method].lagrangian:
+        return {method: case}
+    first = int(case.value("randomSeed"))
+    members = {}
+    for seed in range(first, first + seeds):
+        member = copy.deepcopy(case)
+        member.set("randomSeed", seed)
+        members[f"{method}-seed{seed}"] = member
+    return members
 
 
 def _solvers_ready(methods: tuple[str, ...], toolchain: Toolchain) -> None:
@@ -171,14 +219,21 @@ def run(
     force: bool = False,
     quiet: bool = False,
     watchdog: float = 300.0,
+    seeds: int = 1,
 ) -> RunOutcome:
+    """Both methods (or one) of a case into one run folder; with seeds > 1 MP-PIC runs once
+    per seed and reports the ensemble."""
     toolchain = Toolchain.locate()
     methods = KEYS if method == "both" else (method,)
     _solvers_ready(methods, toolchain)
     case.validate(methods)
     run_dir = claim(out or default_run_dir(case), force)
     try:
-        case_dirs = {m: render_case(case, m, run_dir / m, toolchain) for m in methods}
+        case_dirs = {
+            folder: render_case(member, m, run_dir / folder, toolchain)
+            for m in methods
+            for folder, member in member_cases(case, m, seeds).items()
+        }
         results = _run_with_display(case_dirs, toolchain, watchdog, quiet)
         return analyse(case_dirs, results, run_dir, _title(case))
     finally:
@@ -191,6 +246,7 @@ def run_batch(
     quiet: bool = True,
     watchdog: float = 300.0,
     methods: tuple[str, ...] = KEYS,
+    seeds: int = 1,
 ) -> dict[str, RunOutcome]:
     """Several cases (sweeps, grid studies): each into out_dir/<key>/ (replaced), every
     solver of the batch in one queue with one per core, then each folder analysed."""
@@ -203,12 +259,13 @@ def run_batch(
     try:
         for folder, case in zip(folders, cases.values(), strict=True):
             for m in methods:
-                jobs[(folder.name, m)] = render_case(case, m, folder / m, toolchain)
+                for name, member in member_cases(case, m, seeds).items():
+                    jobs[(folder.name, name)] = render_case(member, m, folder / name, toolchain)
         results = _run_with_display(jobs, toolchain, watchdog, quiet)
         return {
             key: analyse(
-                {m: jobs[(key, m)] for m in methods},
-                {m: results[(key, m)] for m in methods},
+                {name: path for (k, name), path in jobs.items() if k == key},
+                {name: r for (k, name), r in results.items() if k == key},
                 Path(out_dir) / key,
                 _title(case),
             )
@@ -220,24 +277,18 @@ def run_batch(
 
 
 def cases_in(path: Path) -> dict[str, Path]:
-    """The harness cases in a folder: the folder itself, or its method subfolders."""
+    """The harness cases in a folder, by folder name: the folder itself, or the case
+    subfolders of a run folder (several of one method: an ensemble's members)."""
     path = Path(path)
     if (path / "system" / "controlDict").is_file():
-        return {method_of(path).key: path}
-    found: dict[str, Path] = {}
+        method_of(path)  # one of ours
+        return {path.name: path}
     subfolders = (
         sorted(p for p in path.iterdir() if (p / "system" / "controlDict").is_file())
         if path.is_dir()
         else []
     )
-    for sub in subfolders:
-        key = method_of(sub).key
-        if key in found:
-            raise HarnessError(
-                f"{path} holds two {key} cases ({found[key].name}, "
-                f"{sub.name}); use `harness compare` for them"
-            )
-        found[key] = sub
+    found = {sub.name: sub for sub in subfolders if method_of(sub)}
     if not found:
         raise HarnessError(f"{path} is neither an OpenFOAM case nor a run folder of cases")
     return found

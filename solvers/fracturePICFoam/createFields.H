@@ -29,10 +29,27 @@ basicKinematicMPPICCloud kinematicCloud
     "kinematicCloud", fluid.rho(), fluid.U(), fluid.mu(), controls.g()
 );
 
+// The injection positions come from the cloud's random numbers: seed 0 is
+// OpenFOAM's own default (each processor seeds with its number).
+kinematicCloud.rndGen().reset
+(
+    controls.randomSeed()*Pstream::nProcs() + Pstream::myProcNo()
+);
+Info<< "Random seed of the cloud: " << kinematicCloud.rndGen().seed()
+    << " (randomSeed " << controls.randomSeed() << ")" << nl << endl;
+
 const packingProjection<basicKinematicMPPICCloud> projection
 (
     kinematicCloud.particleProperties().subOrEmptyDict("packingProjection"),
     controls.g().value()
 );
 
-fluid.setPhaseFraction(kinematicCloud.theta());
+// The particle fraction the fluid, the particle stress and the packing
+// barrier see, registered on the mesh (particleFraction) before the cloud's
+// forces first cache their fields
+particleFractionField<basicKinematicMPPICCloud> particleFraction
+(
+    kinematicCloud
+);
+
+fluid.setPhaseFraction(particleFraction());

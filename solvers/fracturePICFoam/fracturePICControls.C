@@ -6,6 +6,7 @@
 
 #include "fracturePICControls.H"
 #include "caseParameterChecks.H"
+#include <cmath>
 
 Foam::fracturePICControls::fracturePICControls(const dictionary& caseParameters)
 :
@@ -17,7 +18,8 @@ Foam::fracturePICControls::fracturePICControls(const dictionary& caseParameters)
         readParameter(caseParameters, "leakOffRate")
     ),
     minFluidFraction_(readParameter(caseParameters, "minFluidFraction")),
-    wallFriction_(caseParameters.get<Switch>("wallFriction"))
+    wallFriction_(caseParameters.get<Switch>("wallFriction")),
+    randomSeed_(label(std::round(readParameter(caseParameters, "randomSeed"))))
 {}
 
 

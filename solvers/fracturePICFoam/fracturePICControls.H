@@ -9,7 +9,7 @@ Description
     The entries of constant/caseParameters that fracturePICFoam itself reads
     (the cloud reads its own through kinematicCloudProperties), checked
     against the parameter registry: gravity, aperture, leakOffRate,
-    minFluidFraction and the wallFriction switch.
+    minFluidFraction, the wallFriction switch and the cloud's randomSeed.
 
 SourceFiles
     fracturePICControls.C
@@ -35,6 +35,7 @@ class fracturePICControls
     dimensionedScalar leakOffRate_;
     scalar minFluidFraction_;
     Switch wallFriction_;
+    label randomSeed_;
 
 public:
 
@@ -55,6 +56,11 @@ public:
 
     //- Barree-Conway wall friction on the fluid
     bool wallFriction() const { return wallFriction_; }
+
+    //- Seed of the cloud's random numbers (injection positions): processor
+    //  p of n starts its generator at randomSeed*n + p, so 0 is OpenFOAM's
+    //  own default (the processor number)
+    label randomSeed() const { return randomSeed_; }
 };
 
 } // End namespace Foam

@@ -22,10 +22,21 @@ Description
     gradient, and ours from libproppantParcels: particle stress, packing
     barrier, wall damping), rebound walls, escape through the outlet.
 
+    Particle fraction (particleFractionField, libproppantParcels): after the
+    parcels moved and the packing projection, the volume average of the
+    parcels with the cloud's averaging method (cloudInCell by default: it
+    changes continuously as parcels move), registered on the mesh as
+    particleFraction; the fluid, the particle stress and the packing
+    barrier all read it. With averagingMethod basic it is the cloud's theta.
+
     Guards: the packing projection (libproppantParcels) moves parcels out of
-    any cell past close packing into free neighbours, upwards first; the
-    particle volume fraction is capped (alphaP <= 1 - minFluidFraction)
-    before it enters the fluid equations.
+    any cell past close packing (raw cell fraction theta) into free
+    neighbours, upwards first; the particle volume fraction is capped
+    (alphaP <= 1 - minFluidFraction) before it enters the fluid equations.
+
+    Random numbers: the cloud's generator is reseeded with
+    randomSeed*nProcs + processor (caseParameters randomSeed; 0 = OpenFOAM's
+    default).
 
     The proppant balance (mass in the slot, injected, escaped through the
     escapedMass cloud function's patches, their balance) is written every
@@ -42,6 +53,7 @@ Description
 #include "fracturePICControls.H"
 #include "slotFluid.H"
 #include "packingProjection.H"
+#include "particleFractionField.H"
 #include "EscapedMass.H"
 
 int main(int argc, char *argv[])
@@ -71,9 +83,14 @@ int main(int argc, char *argv[])
         Info<< "Evolving " << kinematicCloud.name() << endl;
         kinematicCloud.evolve();
         projection.apply(kinematicCloud);
+        particleFraction.update();
 
-        // ... then the fluid sees where they went
-        fluid.updatePhaseFraction(kinematicCloud.theta());
+        // ... then the fluid (and, next step, the particle stress and the
+        // packing barrier) sees where they went
+        fluid.updatePhaseFraction
+        (
+            particleFraction(), particleFraction.thetaMax()
+        );
         fluid.setParcelSource(kinematicCloud.SU(fluid.U()));
         while (pimple.loop())
         {

@@ -151,11 +151,11 @@ void Foam::slotFluid::solvePressure
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::slotFluid::setPhaseFraction(const volScalarField& theta)
+void Foam::slotFluid::setPhaseFraction(const volScalarField& particleFraction)
 {
     // The fluid equations need fluid to act on: where the parcels over-pack
     // a cell for a step, alpha_f stays at minFluidFraction.
-    alphaParticle_ = min(theta, 1 - controls_.minFluidFraction());
+    alphaParticle_ = min(particleFraction, 1 - controls_.minFluidFraction());
     alphaFluid_ = 1 - alphaParticle_;
     alphaFluid_.correctBoundaryConditions();
 
@@ -165,25 +165,30 @@ void Foam::slotFluid::setPhaseFraction(const volScalarField& theta)
 }
 
 
-void Foam::slotFluid::updatePhaseFraction(const volScalarField& theta)
+void Foam::slotFluid::updatePhaseFraction
+(
+    const volScalarField& particleFraction,
+    const scalar thetaMax
+)
 {
-    // The balance file reports the largest fraction before the cap; the log
-    // says where the cap acts.
-    thetaMax_ = gMax(theta.primitiveField());
+    // The balance file reports the largest raw cell fraction; the log says
+    // where the cap acts on the fraction the fluid sees.
+    thetaMax_ = thetaMax;
+    const scalar fractionMax = gMax(particleFraction.primitiveField());
     const scalar cap = 1 - controls_.minFluidFraction();
-    if (thetaMax_ > cap)
+    if (fractionMax > cap)
     {
-        const label worst = findMax(theta.primitiveField());
-        Info<< "Warning: particle volume fraction " << thetaMax_
+        const label worst = findMax(particleFraction.primitiveField());
+        Info<< "Warning: particle volume fraction " << fractionMax
             << " capped at " << cap;
-        if (worst >= 0 && theta[worst] == thetaMax_)
+        if (worst >= 0 && particleFraction[worst] == fractionMax)
         {
             Info<< " (cell " << worst << " at " << mesh_.C()[worst] << ")";
         }
         Info<< endl;
     }
 
-    setPhaseFraction(theta);
+    setPhaseFraction(particleFraction);
 
     // f_wall = 12 mu(alpha_p)/(rho_f w^2) u_f: Poiseuille flow between the
     // fracture faces, with the slurry viscosity of the local particle

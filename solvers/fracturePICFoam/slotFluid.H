@@ -24,8 +24,9 @@ Description
     the matrix, its explicit part enters the pressure equation as a flux).
 
     One time step, after the parcels moved:
-      updatePhaseFraction   alpha_p from the parcels, capped; alpha_f, its
-                            face values and flux; Kwall
+      updatePhaseFraction   alpha_p from the particle fraction (the
+                            parcels' average, particleFractionField),
+                            capped; alpha_f, its face values and flux; Kwall
       setParcelSource       the parcels' momentum source
       predictMomentum       assemble Eq. 11 (and, with momentumPredictor,
                             solve it with the last pressure gradient)
@@ -108,7 +109,7 @@ class slotFluid
         //  the slot resists the flow
         volScalarField Kwall_;
 
-        //- Largest particle fraction of a cell this step, before the cap
+        //- Largest raw cell fraction (theta) this step
         scalar thetaMax_;
 
     // The parcels' momentum source of this step
@@ -164,19 +165,24 @@ public:
         const volScalarField& rho() const { return rho_; }
         const volScalarField& mu() const { return mu_; }
 
-        //- Largest particle fraction of a cell this step, before the cap
+        //- Largest raw cell fraction (theta) this step, for the balance file
         scalar thetaMax() const { return thetaMax_; }
 
 
     // Evolution
 
-        //- The phase fractions of parcels at cell fraction theta (the
-        //  initial parcels): alpha_p = min(theta, 1 - minFluidFraction),
+        //- The phase fractions of parcels at particle fraction alpha (the
+        //  initial parcels): alpha_p = min(alpha, 1 - minFluidFraction),
         //  alpha_f = 1 - alpha_p, and the face values and flux of alpha_f
-        void setPhaseFraction(const volScalarField& theta);
+        void setPhaseFraction(const volScalarField& particleFraction);
 
-        //- The phase fractions and the wall friction after the parcels moved
-        void updatePhaseFraction(const volScalarField& theta);
+        //- The phase fractions and the wall friction after the parcels
+        //  moved; thetaMax: the largest raw cell fraction (balance file)
+        void updatePhaseFraction
+        (
+            const volScalarField& particleFraction,
+            const scalar thetaMax
+        );
 
         //- The parcels' momentum source (the cloud's SU(U)) for this step
         void setParcelSource(tmp<fvVectorMatrix> SU);

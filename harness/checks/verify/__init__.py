@@ -14,6 +14,7 @@ from .core import CheckResult  # noqa: F401
 _MODULES = {
     "hele-shaw": "hele_shaw",
     "settling": "settling",
+    "sedimentation": "sedimentation",
     "gravity-current": "gravity_current",
     "mass": "mass",
     "rest": "rest",

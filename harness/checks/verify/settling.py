@@ -6,7 +6,9 @@ rho_f/rho_p Du_f/Dt, which vanishes in a box at rest).
 - concentration (2 %): the top interface falls at (1 - C0) v, because the displaced fluid
   rises. The descent is measured without locating a smeared interface: the clear-layer
   thickness delta(t) = integral over the upper half of (1 - C/C0) dy grows at exactly the
-  interface speed while the interface is in the upper half and the bank in the lower half.
+  interface speed while the interface is in the upper half and the sediment in the lower
+  half: the box and the run are sized from Kynch's fronts (checks/kynch.py) so that the
+  sediment, which rises faster than the interface falls above C0 ~ 0.3, stays below.
 - mppic (3 %): the mean slip u_f - u_p of the parcels in the uniform suspension (cells
   whose particle fraction is within SUSPENSION_BAND of C0; the MP-PIC sediment below is a
   graded layer, so a fixed height band would take in hindered cells). The parcels'
@@ -27,66 +29,69 @@ from typing import Any
 
 import numpy as np
 
+from ...case.case import Case
 from ...closures import Closures, closed_box_slip, wall_damping_rate
 from ...errors import HarnessError
 from ...results.fields import read_cloud, read_field, read_grid, time_names
+from ..kynch import sedimentation
 from .core import CheckResult, base_case, run_check_case
 
 TOLERANCE = {"concentration": 0.02, "mppic": 0.03}
-SUSPENSION_BAND = 0.05  # relative deviation of a cell's particle fraction from C0
+#: Relative deviation of a cell's particle fraction from C0 for its parcels to count as the
+#: uniform suspension: with cloudInCell smoothing the suspension's scatter is ~0.3 %, and at
+#: 5 % the compacting sediment's top cells (C0 + 0.02 at C0 = 0.55) counted as suspension.
+SUSPENSION_BAND = 0.02
 MIN_DURATION = 2.0  # simulated seconds
-#: Box height floor [m]; MP-PIC cells must stay larger than the grains (40 cells of >= 2 d).
+CELLS_Y = {"concentration": 100, "mppic": 40}
+#: Box height floor [m]: 1 cm; for MP-PIC at least 2 grains a cell (and 5 cm).
 MIN_HEIGHT = {"concentration": 0.01, "mppic": 0.05}
 #: Measurement window, fractions of the run: after the start-up, while the uniform
-#: suspension between the falling interface and the graded MP-PIC sediment is large.
+#: suspension between the falling interface and the sediment is large.
 WINDOW = {"concentration": (0.25, 1.0), "mppic": (0.2, 0.6)}
 #: MP-PIC parcels per cell for this check (the slip average needs samples).
 PARCELS_PER_CELL = 25.0
 #: The paper's time step: a larger one coarsens the MP-PIC fluid-parcel coupling.
 MAX_DELTA_T = 5e-3
-FALL_FRACTION = 0.3  # of the box height, over the run
+#: Over the run the interface falls at most FALL_FRACTION of the box and the sediment's
+#: top (Kynch's rising front, faster than the interface above C0 ~ 0.3) rises at most
+#: RISE_FRACTION: the measurement stays in the uniform suspension between them.
+FALL_FRACTION = 0.3
+RISE_FRACTION = 0.4
 
 
-def run(
+def column_case(
+    name: str,
     method: str,
-    workdir: Path,
-    viscosity: float = 1e-3,
-    diameter: float = 6e-4,
-    concentration: float = 0.2,
-    cells_y: int | None = None,
+    viscosity: float,
+    diameter: float,
+    concentration: float,
+    height: float,
+    duration: float,
     wall_damping: float = 0.0,
-) -> CheckResult:
-    cells_y = cells_y or (100 if method == "concentration" else 40)
-    # One column for MP-PIC: a wider box lets the parcel noise seed convection cells
-    # (sinking dense columns beside rising ones) that are no longer the uniform
-    # suspension this check is about.
-    cells_x = 2 if method == "concentration" else 1
-    case = base_case("settling")
+    parcels_per_cell: float = PARCELS_PER_CELL,
+    cells: int | None = None,
+) -> Case:
+    """A closed column of uniform suspension, one cell wide for MP-PIC (a wider box lets the
+    parcel noise seed convection cells, sinking dense columns beside rising ones, that are
+    no longer the uniform suspension these checks are about), two for the concentration
+    method; the time step keeps the fastest settling wave at Courant 0.2."""
+    case = base_case(name)
     case.closed = True
-    case.set("wallDampingScale", wall_damping)
-    case.set("parcelsPerCell", PARCELS_PER_CELL)
-    case.set("muFluid", viscosity)
-    case.set("dParticle", diameter)
+    for entry, value in (
+        ("wallDampingScale", wall_damping),
+        ("parcelsPerCell", parcels_per_cell),
+        ("muFluid", viscosity),
+        ("dParticle", diameter),
+    ):
+        case.set(entry, value)
     closures = Closures.from_dictionary(case.parameters)
-    rate = wall_damping_rate(
-        viscosity,
-        case.parameters["rhoParticle"],
-        diameter,
-        case.parameters["aperture"],
-        wall_damping,
-    )
-    slip = closed_box_slip(closures, concentration, rate)
-    fall_speed = (1 - concentration) * slip
-    # The interface falls FALL_FRACTION of the box height in the run: scale-free.
-    height = max(fall_speed * MIN_DURATION / FALL_FRACTION, MIN_HEIGHT[method])
-    duration = FALL_FRACTION * height / fall_speed
+    cells_y = cells or CELLS_Y[method]
     dy = height / cells_y
-    # Courant 0.2 on the fastest settling wave (the dilute slip bounds it).
     dt = min(0.2 * dy / closures.hindered_slip(0.0), MAX_DELTA_T)
-    for name, value in (
+    for entry, value in (
         ("height", height),
         ("length", height / 5),
-        ("cellsX", cells_x),
+        ("cellsX", 2 if method == "concentration" else 1),
         ("cellsY", cells_y),
         ("initialConcentration", concentration),
         ("inletConcentration", 0.0),
@@ -95,7 +100,43 @@ def run(
         ("endTime", duration),
         ("writeInterval", duration / 40),
     ):
-        case.set(name, value)
+        case.set(entry, value)
+    return case
+
+
+def min_height(method: str, diameter: float) -> float:
+    return (
+        max(MIN_HEIGHT[method], 2 * diameter * CELLS_Y[method])
+        if method == "mppic"
+        else MIN_HEIGHT[method]
+    )
+
+
+def run(
+    method: str,
+    workdir: Path,
+    viscosity: float = 1e-3,
+    diameter: float = 6e-4,
+    concentration: float = 0.2,
+    wall_damping: float = 0.0,
+) -> CheckResult:
+    case = column_case(
+        "settling", method, viscosity, diameter, concentration, 1.0, 1.0, wall_damping
+    )
+    closures = Closures.from_dictionary(case.parameters)
+    rate = wall_damping_rate(
+        viscosity, case.value("rhoParticle"), diameter, case.value("aperture"), wall_damping
+    )
+    slip = closed_box_slip(closures, concentration, rate)
+    fall_speed = (1 - concentration) * slip
+    fronts = sedimentation(closures, concentration)
+    # the run per metre of box: limited by the interface's fall or the sediment's rise
+    per_height = min(FALL_FRACTION / fall_speed, RISE_FRACTION / fronts.bed_rise_speed)
+    height = max(MIN_DURATION / per_height, min_height(method, diameter))
+    duration = per_height * height
+    case = column_case(
+        "settling", method, viscosity, diameter, concentration, height, duration, wall_damping
+    )
     case_dir = run_check_case(case, method, workdir)
 
     measure = _slip_from_interface if method == "concentration" else _slip_of_parcels
@@ -112,11 +153,13 @@ def run(
         details={
             **extra,
             "expected_interface_speed": fall_speed,
+            "expected_bed_rise_speed": fronts.bed_rise_speed,
             "buoyancy": "fluid",
             "viscosity": viscosity,
             "diameter": diameter,
             "concentration": concentration,
             "box_height": height,
+            "duration": duration,
             "wall_damping_rate": rate,
             "closure": "Wen-Yu drag (Cd at alpha_f Re) against (1 - rho_f/rho_p) g",
         },

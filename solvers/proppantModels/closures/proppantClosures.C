@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "proppantClosures.H"
+#include "packingRamp.H"
 #include "caseParameterChecks.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -119,11 +120,7 @@ Foam::scalar Foam::proppantClosures::hinderedSlip
 
 Foam::scalar Foam::proppantClosures::packingCutoff(const scalar C) const
 {
-    const scalar xi = (C - (closePacking_ - packingCutoffWidth_))
-                     /packingCutoffWidth_;
-    if (xi <= 0) { return 1; }
-    if (xi >= 1) { return 0; }
-    return 1 - sqr(xi)*(3 - 2*xi);
+    return 1 - packingRamp(C, closePacking_, packingCutoffWidth_);
 }
 
 

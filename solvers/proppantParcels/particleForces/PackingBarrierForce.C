@@ -5,14 +5,12 @@
 \*---------------------------------------------------------------------------*/
 
 #include "PackingBarrierForce.H"
+#include "packingRamp.H"
 
 template<class CloudType>
 Foam::scalar Foam::PackingBarrierForce<CloudType>::ramp(const scalar theta) const
 {
-    const scalar xi = (theta - (alphaPacked_ - width_))/width_;
-    if (xi <= 0) { return 0; }
-    if (xi >= 1) { return 1; }
-    return sqr(xi)*(3 - 2*xi);
+    return packingRamp(theta, alphaPacked_, width_);
 }
 
 
@@ -27,6 +25,10 @@ Foam::PackingBarrierForce<CloudType>::PackingBarrierForce
     ParticleForce<CloudType>(owner, mesh, dict, typeName, true),
     alphaPacked_(this->coeffs().template get<scalar>("alphaPacked")),
     width_(this->coeffs().template get<scalar>("width")),
+    fractionName_
+    (
+        this->coeffs().template getOrDefault<word>("fraction", "particleFraction")
+    ),
     hold_(mesh.nCells(), 0),
     holdAcross_(mesh.nBoundaryFaces(), 0)
 {
@@ -48,6 +50,7 @@ Foam::PackingBarrierForce<CloudType>::PackingBarrierForce
     ParticleForce<CloudType>(pb),
     alphaPacked_(pb.alphaPacked_),
     width_(pb.width_),
+    fractionName_(pb.fractionName_),
     hold_(pb.hold_),
     holdAcross_(pb.holdAcross_)
 {}
@@ -61,7 +64,8 @@ void Foam::PackingBarrierForce<CloudType>::cacheFields(const bool store)
         return;
     }
     const fvMesh& mesh = this->mesh();
-    const volScalarField theta(this->owner().theta());
+    const volScalarField& theta =
+        lookupParticleFraction(mesh, fractionName_, typeName);
 
     forAll(hold_, celli)
     {
@@ -149,8 +153,10 @@ Foam::forceSuSp Foam::PackingBarrierForce<CloudType>::calcNonCoupled
             continue;
         }
         const label facei = faces[i];
-        // Outward normal of the face seen from this cell
-        vector n(mesh.Sf()[facei]/mesh.magSf()[facei]);
+        // Outward normal of the face seen from this cell (from the mesh's
+        // face areas: Sf()[facei] would read past the internal faces)
+        const vector& S = mesh.faceAreas()[facei];
+        vector n(S/mag(S));
         if (mesh.isInternalFace(facei) && own[facei] != celli)
         {
             n = -n;

@@ -18,7 +18,9 @@ Description
     which OpenFOAM's implicit packing correction spins forever in particle
     tracking (the silent MPPICFoam hang).
 
-    Each step (cacheFields) the cloud's particle fraction theta gives, per cell,
+    Each step (cacheFields) the particle fraction theta (the mesh's field
+    `fraction`, default particleFraction: the one fracturePICFoam's fluid
+    sees) gives, per cell,
     h = ramp(theta), the cubic smooth step from 0 at alphaPacked - width to 1
     at alphaPacked. For a parcel with velocity u, the force sets the
     velocity the step starts from so that the velocity it ends with,
@@ -36,6 +38,7 @@ Description
 
 Usage (kinematicCloudProperties, subModels.particleForces)
     packingBarrier { alphaPacked 0.6; width 0.05; }
+    (optional: fraction particleFraction;, the default)
 
 \*---------------------------------------------------------------------------*/
 
@@ -44,6 +47,7 @@ Usage (kinematicCloudProperties, subModels.particleForces)
 
 #include "ParticleForce.H"
 #include "volFields.H"
+#include "particleFractionLookup.H"
 
 namespace Foam
 {
@@ -55,6 +59,9 @@ class PackingBarrierForce
 {
     const scalar alphaPacked_;
     const scalar width_;
+
+    //- Name of the particle fraction field on the mesh
+    const word fractionName_;
 
     //- Per cell ramp of the particle fraction, and per boundary face the ramp
     //  of the cell across a coupled (processor) patch, rebuilt each step

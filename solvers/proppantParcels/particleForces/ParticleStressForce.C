@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "ParticleStressForce.H"
+#include "packingRamp.H"
 #include "fvcGrad.H"
 #include "zeroGradientFvPatchFields.H"
 
@@ -22,6 +23,11 @@ Foam::ParticleStressForce<CloudType>::ParticleStressForce
     beta_(this->coeffs().template get<scalar>("beta")),
     eps_(this->coeffs().template get<scalar>("eps")),
     maxCellFraction_(this->coeffs().template get<scalar>("maxCellFraction")),
+    onsetWidth_(this->coeffs().template getOrDefault<scalar>("onsetWidth", 0)),
+    fractionName_
+    (
+        this->coeffs().template getOrDefault<word>("fraction", "particleFraction")
+    ),
     delta_(mesh.nCells(), 0),
     gradTau_(mesh.nCells(), Zero),
     inverseBulkDensity_(mesh.nCells(), 0),
@@ -40,10 +46,19 @@ Foam::ParticleStressForce<CloudType>::ParticleStressForce
     {
         delta_[celli] = pow(mesh.V()[celli]/thickness, 1/nD);
     }
-    if (!(alphaPacked_ > 0 && alphaPacked_ < 1 && pSolid_ >= 0 && eps_ > 0))
+    if
+    (
+        !(
+            alphaPacked_ > 0 && alphaPacked_ < 1 && pSolid_ >= 0 && eps_ > 0
+         && onsetWidth_ >= 0 && onsetWidth_ < alphaPacked_
+        )
+    )
     {
         FatalIOErrorInFunction(this->coeffs())
             << "particleStress needs 0 < alphaPacked < 1, pSolid >= 0, eps > 0"
+            << " and 0 <= onsetWidth < alphaPacked, got alphaPacked "
+            << alphaPacked_ << ", pSolid " << pSolid_ << ", eps " << eps_
+            << ", onsetWidth " << onsetWidth_
             << exit(FatalIOError);
     }
 }
@@ -61,6 +76,8 @@ Foam::ParticleStressForce<CloudType>::ParticleStressForce
     beta_(ps.beta_),
     eps_(ps.eps_),
     maxCellFraction_(ps.maxCellFraction_),
+    onsetWidth_(ps.onsetWidth_),
+    fractionName_(ps.fractionName_),
     delta_(ps.delta_),
     gradTau_(ps.gradTau_),
     inverseBulkDensity_(ps.inverseBulkDensity_),
@@ -75,7 +92,15 @@ Foam::scalar Foam::ParticleStressForce<CloudType>::tau(const scalar alpha) const
     // Past alpha = 1 (an over-filled cell) the eps branch would divide by zero or
     // change sign; keep it positive: the capped acceleration bounds the effect.
     const scalar a = max(alpha, 0);
-    return pSolid_*pow(a, beta_)/max(alphaPacked_ - a, eps_*max(1 - a, eps_));
+    const scalar onset =
+        onsetWidth_ > 0 ? packingRamp(a, alphaPacked_, onsetWidth_) : 1;
+    if (onset <= 0)
+    {
+        return 0;
+    }
+    return
+        onset*pSolid_*pow(a, beta_)
+       /max(alphaPacked_ - a, eps_*max(1 - a, eps_));
 }
 
 
@@ -87,7 +112,8 @@ void Foam::ParticleStressForce<CloudType>::cacheFields(const bool store)
         return;
     }
     const fvMesh& mesh = this->mesh();
-    const volScalarField theta(this->owner().theta());
+    const volScalarField& theta =
+        lookupParticleFraction(mesh, fractionName_, typeName);
 
     volScalarField tauP
     (
@@ -125,7 +151,7 @@ void Foam::ParticleStressForce<CloudType>::cacheFields(const bool store)
         const fvPatchScalarField& tp = tauP.boundaryField()[patchi];
         if (tp.coupled())
         {
-            const scalarField sn(tp.snGrad());
+            const scalarField sn(tp.snGrad(tp.patch().deltaCoeffs()));
             const label start = tp.patch().start();
             forAll(sn, i)
             {
@@ -164,8 +190,11 @@ Foam::forceSuSp Foam::ParticleStressForce<CloudType>::calcNonCoupled
         }
         // Outward normal and the normal gradient along it
         const scalar sign = (internal && mesh.owner()[facei] != celli) ? -1 : 1;
-        const vector n(sign*mesh.Sf()[facei]/mesh.magSf()[facei]);
-        const scalar reach = (mesh.Cf()[facei] - C) & n;
+        // (from the mesh's face arrays: Sf()[facei] and Cf()[facei] would
+        // read past the internal faces at a coupled patch)
+        const vector& S = mesh.faceAreas()[facei];
+        const vector n(sign*S/mag(S));
+        const scalar reach = (mesh.faceCentres()[facei] - C) & n;
         const scalar w = reach > SMALL ? max(x & n, 0)/reach : 0;
         grad += min(w, 1)*(sign*snGradTau_[facei] - (G & n))*n;
     }

@@ -7,9 +7,21 @@ Class
 
 Description
     Particle normal stress of Eq. 12, -grad(tau_p)/(alpha_p rho_p), with the
-    Harris & Crighton (1994) stress
-        tau_p = pSolid alpha^beta / max(alphaPacked - alpha, eps (1 - alpha)),
-    applied as a particle force, so that OpenFOAM integrates it together with
+    Harris & Crighton (1994) stress switched on over the packing band,
+        tau_p = ramp(alpha) pSolid alpha^beta
+                / max(alphaPacked - alpha, eps (1 - alpha)),
+    ramp the packing ramp (proppantModels/closures/packingRamp.H: 0 below
+    alphaPacked - onsetWidth, 1 at alphaPacked; onsetWidth 0 gives the plain
+    Harris-Crighton stress). Why the onset: the plain stress is not small
+    in a dense suspension (31 Pa at alpha = 0.5 with pSolid 100 Pa, a bed's
+    weight over a few centimetres), so a settled bed stood graded from 0.5 to
+    0.57 instead of packing, and its top, rising far faster than Kynch's
+    front, overran the suspension above it (settling 18 % slow at C0 = 0.5).
+    With the onset the parcels bear each other's weight only in the band in
+    which the concentration method stops settling. The stress is then no
+    longer the suspension's stabiliser against parcel clustering: the
+    averaging's smoothing is (cloudInCell smoothingWidth).
+    Applied as a particle force, so that OpenFOAM integrates it together with
     the drag, implicitly: in a viscous fluid the drag relaxes the parcel within
     a fraction of the step and the stress moves it by a/b, not by dt a.
 
@@ -19,9 +31,11 @@ Description
     it slowed a uniform suspension's settling by 30 %); the implicit one also
     hung in particle tracking or died with SIGFPE once a cell passed packing.
 
-    tau_p is a cell field of the cloud's particle fraction, rebuilt each step
-    (cacheFields). Its gradient is evaluated at the parcel: the cell gradient
-    G at the centre, blended towards each face's normal gradient at that face,
+    tau_p is a cell field of the particle fraction, rebuilt each step
+    (cacheFields) from the mesh's field `fraction` (default particleFraction:
+    the field fracturePICFoam registers, the one its fluid sees). Its
+    gradient is evaluated at the parcel: the cell gradient G at the centre,
+    blended towards each face's normal gradient at that face,
         grad tau(x) = G + sum_f w_f (snGrad_f - G.n_f) n_f,
         w_f = max((x - C).n_f, 0) / ((C_f - C).n_f),
     so that a dense cell between dilute ones (a checkerboard, to which any
@@ -43,6 +57,8 @@ Usage (kinematicCloudProperties, subModels.particleForces)
         beta            $particleStressBeta;
         eps             $particleStressEps;
         maxCellFraction $particleStressMaxCellFraction;
+        onsetWidth      $packingCutoffWidth;  // optional, 0 by default
+        fraction        particleFraction;   // optional, the default
     }
 
 \*---------------------------------------------------------------------------*/
@@ -52,6 +68,7 @@ Usage (kinematicCloudProperties, subModels.particleForces)
 
 #include "ParticleForce.H"
 #include "volFields.H"
+#include "particleFractionLookup.H"
 
 namespace Foam
 {
@@ -66,6 +83,10 @@ class ParticleStressForce
     const scalar beta_;
     const scalar eps_;
     const scalar maxCellFraction_;
+    const scalar onsetWidth_;
+
+    //- Name of the particle fraction field on the mesh
+    const word fractionName_;
 
     //- Cell size in the solved directions [m]
     scalarField delta_;
