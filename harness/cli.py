@@ -50,6 +50,11 @@ _positive = _number_flag(float, lambda v: 0 < v < math.inf, "a finite number > 0
 _non_negative = _number_flag(float, lambda v: 0 <= v < math.inf, "a finite number >= 0")
 _fraction = _number_flag(float, lambda v: 0 < v < 1, "a volume fraction in (0, 1)")
 _cells = _number_flag(int, lambda v: v >= 1, "a whole number of cells, at least 1")
+#: An ensemble's size: each member is a full MP-PIC run.
+MAX_SEEDS = 100
+_seeds = _number_flag(
+    int, lambda v: 1 <= v <= MAX_SEEDS, f"a whole number of seeds from 1 to {MAX_SEEDS}"
+)
 
 
 def _add_run(p: argparse.ArgumentParser) -> None:
@@ -87,7 +92,7 @@ def _add_run(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--seeds",
-        type=_cells,
+        type=_seeds,
         default=1,
         metavar="N",
         help="run MP-PIC N times with the random seeds randomSeed .. randomSeed + N - 1 "
@@ -177,7 +182,7 @@ def _add_validate(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--seeds",
-        type=_cells,
+        type=_seeds,
         default=None,
         metavar="N",
         help="MP-PIC seeds of the paper runs (default 5, --quick 2): their metrics and the "
@@ -224,7 +229,7 @@ def _add_sweep(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--seeds",
-        type=_cells,
+        type=_seeds,
         default=1,
         metavar="N",
         help="MP-PIC N times per Re (seeds randomSeed .. randomSeed + N - 1): the "
@@ -282,6 +287,25 @@ def _default_out(kind: str) -> Path:
     return REPO_ROOT / "reports" / f"{kind}-{time.strftime('%Y%m%d-%H%M%S')}"
 
 
+def _check_seeds(case: Any, methods: tuple[str, ...], seeds: int) -> None:
+    """--seeds N needs a Lagrangian method, and every member's randomSeed in its range."""
+    if seeds == 1:
+        return
+    if not any(METHODS[m].lagrangian for m in methods):
+        raise UsageError(
+            f"--seeds {seeds}: only MP-PIC has random seeds; --method {methods[0]} runs once"
+        )
+    from .case.parameters import PARAMETERS
+
+    last = int(case.value("randomSeed")) + seeds - 1
+    spec = PARAMETERS["randomSeed"]
+    if spec.high is not None and last > spec.high:
+        raise HarnessError(
+            f"--seeds {seeds} from randomSeed {int(case.value('randomSeed'))} reaches seed "
+            f"{last}, outside randomSeed's range {spec.describe_range()}"
+        )
+
+
 def _cmd_run(args: argparse.Namespace) -> int:
     from .run import pipeline
 
@@ -308,6 +332,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
         case = _case_from_args(args, args.re)
         methods = KEYS if args.method == "both" else (args.method,)
         case.validate(methods)
+        _check_seeds(case, methods, args.seeds)
         outcome = pipeline.run(
             case, args.method, args.out, args.force, args.quiet, args.watchdog, args.seeds
         )
@@ -380,6 +405,7 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
         probe = copy.deepcopy(case)
         probe.set_reynolds(re)
         probe.validate()
+    _check_seeds(case, KEYS, args.seeds)
     out = claim(args.out or _default_out("sweep"), args.force, "sweep", "output folder")
     result, index = sweep.sweep(
         case,
@@ -463,9 +489,12 @@ def _verify_options(args: argparse.Namespace) -> dict[str, float | str]:
             f"aperture = {aperture:g}) m"
         )
     packing = base.value("closePacking")
-    if "concentration" in options and not float(options["concentration"]) < packing:
+    band = packing - base.value("packingCutoffWidth")
+    if "concentration" in options and not float(options["concentration"]) <= band:
         raise HarnessError(
-            f"--concentration {options['concentration']:g} must be below closePacking = {packing:g}"
+            f"--concentration {options['concentration']:g} must be at most closePacking - "
+            f"packingCutoffWidth = {band:g}: above it (the packing band, up to closePacking "
+            f"= {packing:g}) the particles pack rather than settle"
         )
     return options
 

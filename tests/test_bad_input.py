@@ -460,10 +460,35 @@ CASES: dict[str, tuple[Setup, int, str]] = {
         2,
         "--concentration",
     ),
+    "seeds-without-mppic": (
+        lambda t: ["run", *SMALL, "--method", "concentration", "--seeds", "3"],
+        2,
+        "only MP-PIC has random seeds",
+    ),
+    "seeds-zero": (
+        lambda t: ["run", *SMALL, "--seeds", "0"],
+        2,
+        "whole number of seeds from 1 to 100, got 0",
+    ),
+    "seeds-too-many": (
+        lambda t: ["sweep", "--re", "10,100", "--seeds", "101"],
+        2,
+        "whole number of seeds from 1 to 100, got 101",
+    ),
+    "seeds-past-the-seed-range": (
+        lambda t: ["run", *SMALL, "--set", "randomSeed=999999", "--seeds", "5"],
+        1,
+        "reaches seed 1000003, outside randomSeed's range",
+    ),
     "verify-concentration-above-packing": (
         lambda t: ["verify", "settling", "--concentration", "0.9"],
         1,
-        "--concentration 0.9 must be below closePacking",
+        "--concentration 0.9 must be at most closePacking - packingCutoffWidth = 0.58",
+    ),
+    "verify-concentration-in-the-packing-band": (
+        lambda t: ["verify", "sedimentation", "--method", "mppic", "--concentration", "0.59"],
+        1,
+        "the particles pack rather than settle",
     ),
     "verify-viscosity-out-of-range": (
         lambda t: ["verify", "settling", "--viscosity", "5000"],

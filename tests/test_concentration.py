@@ -4,6 +4,7 @@ cases), its invariants (boundedness, mass, rest), and the user-facing CLI."""
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -140,3 +141,19 @@ def test_batch_sedimentation_follows_kynch(tmp_path, c0):
     for name, item in q.items():
         assert item["rel_error"] <= 0.03, (name, item)
     assert r.passed and r.measured == q["interface_speed"]["measured"]
+
+
+def test_a_settled_bed_stays_at_close_packing_in_a_closed_box(tmp_path):
+    # The pressure reference of a closed box was cell 0, the bottom corner under the bed:
+    # setReference replaces that cell's equation, so the solver's residual became a source
+    # there and packed the bed past close packing (C = 0.71 after 20 s at 100 cP on 400
+    # cells, then 1.05 and a SIGFPE). The reference is now the top cell, in clear fluid.
+    from harness.checks.verify import sedimentation
+
+    r = sedimentation.run(METHOD, tmp_path, viscosity=0.1, concentration=0.5)
+    assert r.passed, r.details["quantities"]
+    log = (Path(r.case_dir) / "log.concentrationTransportFoam").read_text()
+    largest = max(float(line.split()[4]) for line in log.splitlines() if line.startswith("C: min"))
+    assert largest <= 0.6 + 0.005, largest
+    fv = (Path(r.case_dir) / "system" / "fvSolution").read_text()
+    assert "p_rghRefPoint" in fv and "p_rghRefCell" not in fv

@@ -415,7 +415,7 @@ def write(v: Validation, out_dir: Path) -> Path:
         ("verification", "Verification checks"),
         ("paper", "Paper reproduction (Zeng & Li 2020)"),
         ("ensemble", "MP-PIC ensembles of the paper runs"),
-        ("mppic-grid", "MP-PIC grid convergence, parcels refined with the cells"),
+        ("mppic-grid", "MP-PIC grid convergence: parcels refined with the cells, and fixed"),
         ("time-step", "Time-step convergence (both methods)"),
     ):
         rows = [r for r in v.rows if r.section == section]
