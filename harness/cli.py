@@ -20,6 +20,7 @@ if TYPE_CHECKING:
 
 SUBCOMMANDS = {
     "run": "render, mesh and run a case with one or both methods",
+    "render": "write a case's OpenFOAM folders (both methods or one) and stop",
     "verify": "run one verification check and compare with its expected value",
     "report": "rebuild the comparison report of a finished run folder",
     "compare": "report two finished cases against each other",
@@ -57,7 +58,8 @@ _seeds = _number_flag(
 )
 
 
-def _add_run(p: argparse.ArgumentParser) -> None:
+def _add_run(p: argparse.ArgumentParser, runs: bool = True) -> None:
+    """The flags of `run`; `render` takes those that shape the case (runs=False)."""
     src = p.add_mutually_exclusive_group()
     src.add_argument(
         "--re",
@@ -67,13 +69,14 @@ def _add_run(p: argparse.ArgumentParser) -> None:
         "--set (1e-3 to 1e6 for the paper's rhoFluid, U and w: muFluid's range)",
     )
     src.add_argument("--case", metavar="FILE", help="case file (TOML) or a name under cases/")
-    src.add_argument(
-        "--case-dir",
-        type=Path,
-        metavar="PATH",
-        help="rerun a generated case (or run folder) exactly as it is on disk: "
-        "./Allclean, ./Allrun, no re-rendering; the report goes into PATH",
-    )
+    if runs:
+        src.add_argument(
+            "--case-dir",
+            type=Path,
+            metavar="PATH",
+            help="rerun a generated case (or run folder) exactly as it is on disk: "
+            "./Allclean, ./Allrun, no re-rendering; the report goes into PATH",
+        )
     p.add_argument("--method", choices=KEYS + ("both",), default="both")
     p.add_argument("--out", type=Path, metavar="DIR", help="run folder (default under reports/)")
     p.add_argument(
@@ -100,14 +103,19 @@ def _add_run(p: argparse.ArgumentParser) -> None:
         "confidence interval",
     )
     p.add_argument("--force", action="store_true", help="replace an existing run folder")
-    p.add_argument("--quiet", action="store_true", help="no progress display")
-    p.add_argument(
-        "--watchdog",
-        type=_positive,
-        default=300.0,
-        metavar="S",
-        help="stop a solver whose log has not advanced for S seconds (default 300)",
-    )
+    if runs:
+        p.add_argument("--quiet", action="store_true", help="no progress display")
+        p.add_argument(
+            "--watchdog",
+            type=_positive,
+            default=300.0,
+            metavar="S",
+            help="stop a solver whose log has not advanced for S seconds (default 300)",
+        )
+
+
+def _add_render(p: argparse.ArgumentParser) -> None:
+    _add_run(p, runs=False)
 
 
 def _add_verify(p: argparse.ArgumentParser) -> None:
@@ -249,6 +257,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     arguments = {
         "run": _add_run,
+        "render": _add_render,
         "verify": _add_verify,
         "report": _add_report,
         "compare": _add_compare,
@@ -338,6 +347,25 @@ def _cmd_run(args: argparse.Namespace) -> int:
         )
     print("\n".join(outcome.lines()))
     return 0 if outcome.ok and outcome.report else 1
+
+
+def _cmd_render(args: argparse.Namespace) -> int:
+    from .run import pipeline
+
+    case = _case_from_args(args, args.re)
+    methods = KEYS if args.method == "both" else (args.method,)
+    case.validate(methods)
+    _check_seeds(case, methods, args.seeds)
+    folders = pipeline.render(case, args.method, args.out, args.force, args.seeds)
+    for path in folders.values():
+        print(path)
+    first = next(iter(folders.values()))
+    print(
+        f"run each with its ./Allrun (plain OpenFOAM), or all of them and the report with "
+        f"harness run --case-dir {first.parent}",
+        file=sys.stderr,
+    )
+    return 0
 
 
 def _cmd_report(args: argparse.Namespace) -> int:
@@ -517,6 +545,7 @@ def _cmd_verify(args: argparse.Namespace) -> int:
 
 COMMANDS = {
     "run": _cmd_run,
+    "render": _cmd_render,
     "verify": _cmd_verify,
     "report": _cmd_report,
     "compare": _cmd_compare,

@@ -18,6 +18,7 @@ from typing import Any
 from ..closures import Closures
 from ..errors import HarnessError, UsageError
 from .parameters import PARAMETERS, defaults, problems
+from .ports import Port, check_ports, parse_port, port_speed
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 CASES_DIR = REPO_ROOT / "cases"
@@ -49,6 +50,9 @@ class Case:
     #: (verification): "C" -> cell values (cell = ix + nx iy), "Us" -> one vector
     initial_fields: dict[str, Any] = field(default_factory=dict)
     regions: list[Region] = field(default_factory=list)
+    #: openings in the walls (harness/case/ports.py); empty: the paper's slot, inlet over
+    #: the whole left wall, outlet over the whole right wall
+    ports: list[Port] = field(default_factory=list)
 
     # -- building -----------------------------------------------------------------------------
     def set(self, name: str, value: Any) -> None:
@@ -93,6 +97,13 @@ class Case:
             / float(p["muFluid"])
         )
 
+    @property
+    def inlet_speed(self) -> float:
+        """The fastest slurry speed through an inlet [m/s]."""
+        if not self.ports:
+            return self.value("inletVelocity")
+        return max(port_speed(self, p) for p in self.ports if p.inlet)
+
     def value(self, name: str) -> float:
         """A numeric parameter as a float."""
         return float(self.parameters[name])
@@ -123,6 +134,7 @@ class Case:
         if self.closed and self.periodic:
             raise HarnessError("a case is either closed or periodic, not both")
         self._check_regions()
+        check_ports(self)
         self._check_size()
         self._check_time_step()
         return self
@@ -145,7 +157,7 @@ class Case:
     def _check_time_step(self) -> None:
         """deltaT against maxParticleCourant: the solvers check the same at start-up."""
         speed = max(
-            self.value("inletVelocity"),
+            self.inlet_speed,
             Closures.from_dictionary(self.parameters).hindered_slip(0.0),
         )
         cell = min(
@@ -200,7 +212,15 @@ def parse_assignment(text: str) -> tuple[str, str]:
     return name.strip(), value.strip()
 
 
-CASE_FILE_KEYS = ("description", "reynolds", "closed", "periodic", "parameters", "regions")
+CASE_FILE_KEYS = (
+    "description",
+    "reynolds",
+    "closed",
+    "periodic",
+    "parameters",
+    "regions",
+    "ports",
+)
 REGION_KEYS = ("x0", "y0", "x1", "y1", "C")
 
 
@@ -212,7 +232,7 @@ def _number(value: Any, what: str) -> float:
 
 def load_case(path: str | Path) -> Case:
     """Read a case file: optional `description`, `reynolds`, `closed`, `periodic`,
-    [parameters], [[regions]]."""
+    [parameters], [[regions]], [[ports]]."""
     path = Path(path)
     if not path.is_file():
         candidate = CASES_DIR / f"{path}.toml" if path.suffix != ".toml" else CASES_DIR / path.name
@@ -246,6 +266,9 @@ def load_case(path: str | Path) -> Case:
     regions = data.get("regions", [])
     if not isinstance(regions, list) or not all(isinstance(r, dict) for r in regions):
         raise HarnessError(f"case file {path}: regions must be [[regions]] tables")
+    ports = data.get("ports", [])
+    if not isinstance(ports, list):
+        raise HarnessError(f"case file {path}: ports must be [[ports]] tables")
     case = Case(
         name=path.stem,
         description=data.get("description", ""),
@@ -270,6 +293,7 @@ def load_case(path: str | Path) -> Case:
                 }
             )
         )
+    case.ports = [parse_port(p, f"case file {path}: port {k + 1}") for k, p in enumerate(ports)]
     return case
 
 

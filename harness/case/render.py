@@ -23,12 +23,18 @@ from ..toolchain import Toolchain
 from .case import REPO_ROOT, Case
 from .methods import method as method_record
 from .parameters import GROUPS, PARAMETERS
+from .ports import template_ports, wall_patches
 
 TEMPLATES = REPO_ROOT / "templates"
 EXECUTABLE = {"Allrun", "Allclean"}
 _PARTIALS = {"header.j2"}
 #: Rendered once per initial-parcel group, not as a single file.
 _PER_GROUP = "kinematicCloudPositions.j2"
+#: Files only some cases have: template name -> does this case have it.
+_ONLY_IF = {
+    "topoSetDict.j2": lambda case: bool(case.ports),
+    "createPatchDict.j2": lambda case: bool(case.ports),
+}
 
 
 def initial_parcel_groups(case: Case) -> list[dict]:
@@ -112,6 +118,7 @@ def _environment() -> jinja2.Environment:
     )
     # Every string a shell script takes from outside goes through `sh` (quoted).
     env.filters["sh"] = lambda value: shlex.quote(str(value))
+    env.filters["repr"] = lambda value: repr(float(value))
     return env
 
 
@@ -149,10 +156,14 @@ def render_case(case: Case, method: str, dest: Path, toolchain: Toolchain | None
         "parameter_groups": parameter_groups(case),
         "toolchain": toolchain,
         "initial_parcels": initial_parcels,
+        "ports": template_ports(case) if case.ports else [],
+        "wall_patches": wall_patches(case) if case.ports else (),
     }
     context["initial_field_text"] = initial_field_text(case)
     dest.mkdir(parents=True, exist_ok=True)
     for rel, src in _sources(method).items():
+        if src.name in _ONLY_IF and not _ONLY_IF[src.name](case):
+            continue
         out = dest / rel
         out.parent.mkdir(parents=True, exist_ok=True)
         if src.name == _PER_GROUP:

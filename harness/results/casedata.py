@@ -12,6 +12,7 @@ import pandas as pd
 from foamlib import FoamFile
 
 from ..case.methods import Method, by_solver
+from ..case.ports import injected_concentration, injects_proppant, inlets_from_parameters
 from ..errors import HarnessError
 from . import metrics
 from .fields import Grid, parameters, read_balance, read_field, read_grid, time_names
@@ -47,7 +48,7 @@ class CaseData:
     @property
     def threshold(self) -> float:
         return metrics.slurry_threshold(
-            float(self.params.get("inletConcentration", 0.0)),
+            injected_concentration(self.params),
             float(self.params.get("initialConcentration", 0.0)),
         )
 
@@ -158,10 +159,8 @@ def _missing_proppant(data: CaseData) -> str:
         return ""
     injected = float(data.balance[data.method.balance.injected].iloc[-1])
     mesh = data.case_dir / "constant" / "polyMesh" / "boundary"
-    has_inlet = mesh.is_file() and "inlet" in mesh.read_text()
-    expected = float(p.get("initialConcentration", 0)) > 0 or (
-        has_inlet and float(p.get("inletConcentration", 0)) * float(p.get("inletVelocity", 0)) > 0
-    )
+    has_inlet = mesh.is_file() and ("inlet" in mesh.read_text() or bool(inlets_from_parameters(p)))
+    expected = float(p.get("initialConcentration", 0)) > 0 or (has_inlet and injects_proppant(p))
     if expected and injected <= 0 and all(float(c.max()) == 0 for c in data.fractions.values()):
         return (
             f"{data.method.solver} put no proppant into the slot although the case injects "

@@ -212,6 +212,29 @@ def _title(case: Case) -> str:
     return f"{case.name}: Re = {case.reynolds:.4g}"
 
 
+def render(
+    case: Case,
+    method: str = "both",
+    out: Path | None = None,
+    force: bool = False,
+    seeds: int = 1,
+) -> dict[str, Path]:
+    """Write the OpenFOAM cases of a run folder and stop: folder name -> case folder,
+    each run with its ./Allrun (or `harness run --case-dir`)."""
+    toolchain = Toolchain.locate()
+    methods = KEYS if method == "both" else (method,)
+    case.validate(methods)
+    run_dir = claim(out or default_run_dir(case), force)
+    try:
+        return {
+            folder: render_case(member, m, run_dir / folder, toolchain)
+            for m in methods
+            for folder, member in member_cases(case, m, seeds).items()
+        }
+    finally:
+        release(run_dir)
+
+
 def run(
     case: Case,
     method: str = "both",

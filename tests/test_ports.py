@@ -1,0 +1,234 @@
+"""Ports: the case file's openings in the walls, the mesh patches they become, their flow
+and the proppant each injects in both methods, and the specifications refused."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+from foamlib import FoamFile
+
+from harness.case.case import load_case
+from harness.case.ports import port_area, port_faces, real_interval, wall_patches
+from harness.case.render import render_case
+from harness.cli import main
+from harness.errors import HarnessError
+from harness.run.runner import run_case
+
+#: A 1 m x 0.25 m slot on a 40 x 10 grid (25 mm faces): two inlets on the left wall,
+#: one of them by speed, an inlet on the bottom wall, and an outlet on the right wall
+#: below the top inlet's height.
+BASE = """
+description = "ports test slot"
+[parameters]
+cellsX = 40
+cellsY = 10
+inletConcentration = 0.1
+endTime = {end}
+writeInterval = {end}
+"""
+LOWER = """
+[[ports]]
+name = "lower"
+wall = "left"
+kind = "inlet"
+start = 0.02
+end = 0.08
+flow = 6e-5
+"""
+UPPER = """
+[[ports]]
+name = "upper"
+wall = "left"
+kind = "inlet"
+start = 0.15
+end = 0.2
+velocity = 0.2
+concentration = 0.05
+"""
+FLOOR = """
+[[ports]]
+name = "floor"
+wall = "bottom"
+kind = "inlet"
+start = 0.4
+end = 0.5
+flow = 2e-5
+concentration = 0.15
+"""
+OUT = """
+[[ports]]
+name = "out"
+wall = "right"
+kind = "outlet"
+start = 0.1
+end = 0.15
+"""
+
+
+def case_file(tmp_path: Path, *ports: str, end: float = 0.5, name: str = "slot") -> Path:
+    path = tmp_path / f"{name}.toml"
+    path.write_text(BASE.format(end=end) + "".join(ports))
+    return path
+
+
+def test_port_faces_follow_face_centres(tmp_path):
+    case = load_case(case_file(tmp_path, LOWER, UPPER, FLOOR, OUT))
+    lower, upper, floor, out = case.ports
+    # 25 mm faces: centres 12.5, 37.5, 62.5 mm ... ; [20, 80] mm holds 37.5 and 62.5
+    assert list(port_faces(case, lower)) == [1, 2]
+    assert real_interval(case, lower) == pytest.approx((0.025, 0.075))
+    assert real_interval(case, upper) == pytest.approx((0.15, 0.2))
+    assert list(port_faces(case, floor)) == [16, 17, 18, 19]  # 25 mm cells along x
+    assert port_area(case, out) == pytest.approx(0.05 * 0.005)
+    assert wall_patches(case) == ("left", "right", "bottom", "top")
+    # a port over a whole wall leaves no wall patch there
+    whole = OUT.replace("start = 0.1", "start = 0.0").replace("end = 0.15", "end = 0.25")
+    case = load_case(case_file(tmp_path, LOWER, whole, name="whole"))
+    assert wall_patches(case) == ("left", "bottom", "top")
+
+
+def test_the_case_files_entries_reach_the_dictionaries(tmp_path, toolchain):
+    case = load_case(case_file(tmp_path, LOWER, UPPER, OUT))
+    dest = render_case(case, "concentration", tmp_path / "c", toolchain)
+    params = FoamFile(dest / "constant" / "caseParameters")
+    assert params["lowerStart"] == 0.02 and params["lowerEnd"] == 0.08
+    assert params["lowerFlow"] == pytest.approx(6e-5)
+    assert params["lowerConcentration"] == pytest.approx(0.1)  # inletConcentration
+    # velocity 0.2 m/s over the real 50 mm x 5 mm: 5e-5 m^3/s
+    assert params["upperFlow"] == pytest.approx(5e-5, rel=1e-12)
+    assert params["upperConcentration"] == pytest.approx(0.05)
+    assert "outFlow" not in params
+    allrun = (dest / "Allrun").read_text()
+    assert allrun.index("topoSet") < allrun.index("createPatch") < allrun.index("setFields")
+    # the paper's slot has no port machinery
+    paper = render_case(load_case("paper-re1000"), "concentration", tmp_path / "p", toolchain)
+    assert not (paper / "system" / "topoSetDict").exists()
+    assert "topoSet" not in (paper / "Allrun").read_text()
+
+
+def boundary(case_dir: Path) -> dict[str, int]:
+    text = (case_dir / "constant" / "polyMesh" / "boundary").read_text()
+    return {m[0]: int(m[1]) for m in re.findall(r"(\w+)\s*\{[^}]*?nFaces\s+(\d+)", text)}
+
+
+@pytest.fixture(scope="module")
+def finished(tmp_path_factory, toolchain) -> dict[str, Path]:
+    """Both methods of the four-port slot, 0.5 s."""
+    tmp = tmp_path_factory.mktemp("ports")
+    case = load_case(case_file(tmp, LOWER, UPPER, FLOOR, OUT))
+    dirs = {}
+    for method in ("concentration", "mppic"):
+        dirs[method] = render_case(case, method, tmp / method, toolchain)
+        result = run_case(dirs[method], toolchain=toolchain, watchdog=120)
+        assert result.ok, result.message
+    return dirs
+
+
+@pytest.mark.parametrize("method", ["concentration", "mppic"])
+def test_ports_become_patches_of_their_real_size(finished, method):
+    faces = boundary(finished[method])
+    assert faces["lower"] == 2 and faces["upper"] == 2 and faces["out"] == 2
+    assert faces["floor"] == 4  # a port on the bottom wall
+    assert faces["left"] == 10 - 4 and faces["right"] == 10 - 2
+    assert faces["bottom"] == 40 - 4 and faces["top"] == 40
+
+
+@pytest.mark.parametrize("method,field", [("concentration", "Us"), ("mppic", "U")])
+def test_each_inlet_carries_its_flow(finished, method, field):
+    """The slurry flow through each inlet is its own, on its real area, inward."""
+    case_dir = finished[method]
+    U = FoamFile(case_dir / "0.5" / field)["boundaryField"]
+    w = 0.005
+    for name, area, flow, normal in (
+        ("lower", 0.05 * w, 6e-5, (1, 0)),
+        ("upper", 0.05 * w, 5e-5, (1, 0)),
+        ("floor", 0.1 * w, 2e-5, (0, 1)),
+    ):
+        value = U[name]["value"]
+        assert value[0] * area == pytest.approx(flow * normal[0], rel=1e-9, abs=1e-15)
+        assert value[1] * area == pytest.approx(flow * normal[1], rel=1e-9, abs=1e-15)
+
+
+def injected(t: float) -> dict[str, float]:
+    """Proppant volume [m^3] each inlet's schedule injects by t."""
+    return {"lower": 6e-5 * 0.1 * t, "upper": 5e-5 * 0.05 * t, "floor": 2e-5 * 0.15 * t}
+
+
+def test_mppic_injects_each_ports_proppant(finished):
+    props = FoamFile(
+        finished["mppic"]
+        / "0.5"
+        / "uniform"
+        / "lagrangian"
+        / "kinematicCloud"
+        / "kinematicCloudOutputProperties"
+    )["injectionModel"]
+    for name, volume in injected(0.5).items():
+        assert props[name]["massInjected"] == pytest.approx(volume * 2500.0, rel=1e-3), name
+
+
+@pytest.mark.parametrize("method", ["concentration", "mppic"])
+def test_total_proppant_matches_the_ports(finished, method):
+    from harness.results.casedata import load
+
+    data = load(finished[method])
+    column = data.method.balance.injected
+    expected = sum(injected(0.5).values())
+    if method == "mppic":
+        expected *= 2500.0  # its balance is in kg
+    assert float(data.balance[column].iloc[-1]) == pytest.approx(expected, rel=1e-3)
+
+
+def test_render_writes_the_case_and_runs_nothing(tmp_path, capsys):
+    path = case_file(tmp_path, LOWER, OUT)
+    out = tmp_path / "rendered"
+    assert main(["render", "--case", str(path), "--out", str(out)]) == 0
+    assert (out / "concentration" / "Allrun").is_file() and (out / "mppic" / "Allrun").is_file()
+    assert not list(out.glob("*/log.*")) and not (out / "mppic" / "constant" / "polyMesh").exists()
+    printed = capsys.readouterr()
+    assert str(out / "mppic") in printed.out and "--case-dir" in printed.err
+
+
+#: Port specifications no mesh can hold, and the words their error must say.
+BAD = {
+    "overlapping ports": (
+        [LOWER, LOWER.replace('"lower"', '"lower2"').replace("0.02", "0.05"), OUT],
+        "overlap",
+    ),
+    "a port inside another, past a third": (
+        [
+            LOWER.replace("end = 0.08", "end = 0.2"),
+            UPPER.replace("0.15", "0.05").replace("end = 0.2", "end = 0.07"),
+            OUT.replace("right", "left").replace('"out"', '"mid"'),
+            OUT,
+        ],
+        "overlap",
+    ),
+    "a port outside its wall": ([LOWER.replace("end = 0.08", "end = 0.3"), OUT], "outside"),
+    "an outlet-free slot": ([LOWER, UPPER], "no outlet"),
+    "an inlet-free slot": ([OUT], "no inlet"),
+    "a port narrower than a face": ([LOWER.replace("end = 0.08", "end = 0.03"), OUT], "no"),
+    "an edge on a face centre": ([LOWER.replace("start = 0.02", "start = 0.0375"), OUT], "round"),
+    "flow and velocity": ([LOWER.replace("flow = 6e-5", "flow = 6e-5\nvelocity = 1"), OUT], "one"),
+    "an outlet with a flow": ([LOWER, OUT + "flow = 1e-5\n"], "takes no flow"),
+    "an unknown wall": ([LOWER.replace('"left"', '"front"'), OUT], "left, right, bottom, top"),
+    "a negative flow": ([LOWER.replace("6e-5", "-6e-5"), OUT], "allowed range"),
+    "a name that is a wall": ([LOWER.replace('"lower"', '"top"'), OUT], "not one of"),
+    "a name with a space": ([LOWER.replace('"lower"', '"low er"'), OUT], "letter"),
+    "an unknown key": ([LOWER + "rate = 1\n", OUT], "unknown keys"),
+    "an inlet at packing": ([LOWER + "concentration = 0.59\n", OUT], "closePacking"),
+}
+
+
+@pytest.mark.parametrize("name", list(BAD))
+def test_bad_ports_are_refused_by_name(name, tmp_path, capsys):
+    ports, words = BAD[name]
+    path = case_file(tmp_path, *ports)
+    with pytest.raises(HarnessError, match=words):
+        load_case(path).validate()
+    out = tmp_path / "r"
+    assert main(["render", "--case", str(path), "--out", str(out)]) == 1
+    assert words in capsys.readouterr().err
+    assert not out.exists()
