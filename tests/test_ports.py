@@ -232,3 +232,135 @@ def test_bad_ports_are_refused_by_name(name, tmp_path, capsys):
     assert main(["render", "--case", str(path), "--out", str(out)]) == 1
     assert words in capsys.readouterr().err
     assert not out.exists()
+
+
+# -- schedules -----------------------------------------------------------------------------
+SCHEDULE = """
+[[stages]]
+name = "pad"
+start = 0
+concentration = 0
+
+[[stages]]
+name = "slurry"
+start = 0.5
+concentration = 0.08
+[stages.ports.upper]
+flow = 3e-5
+
+[[stages]]
+name = "ramp"
+start = 1.0
+concentration = 0.15
+ramp = true
+
+[[stages]]
+name = "shut-in"
+start = 1.5
+rate = 0
+"""
+#: What each inlet's schedule injects [m^3]: slurry 0.5-1 s at 0.08, ramp 1-1.5 s from
+#: 0.08 to 0.15 (mean 0.115), nothing in the pad and after shut-in.
+SCHEDULED = {"lower": 6e-5 * (0.08 * 0.5 + 0.115 * 0.5), "upper": 3e-5 * (0.08 * 0.5 + 0.115 * 0.5)}
+
+
+def scheduled_case(tmp_path: Path) -> Path:
+    path = case_file(tmp_path, LOWER, UPPER, OUT, end=2.0, name="scheduled")
+    path.write_text(path.read_text().replace("writeInterval = 2.0", "writeInterval = 0.5"))
+    path.write_text(path.read_text() + SCHEDULE)
+    return path
+
+
+def test_the_schedules_integral(tmp_path):
+    from harness.case.schedule import injected_volume, port_series
+
+    case = load_case(scheduled_case(tmp_path))
+    lower, upper, _ = case.ports
+    for port in (lower, upper):
+        assert injected_volume(case, port, 2.0) == pytest.approx(SCHEDULED[port.name], rel=1e-6)
+        assert injected_volume(case, port, 0.5 * (1 - 1e-8)) == pytest.approx(0, abs=1e-15)
+    _, flows, concs = port_series(case, upper)
+    assert flows[0] == pytest.approx(5e-5) and min(flows) == 0 and concs[0] == 0
+
+
+@pytest.fixture(scope="module")
+def scheduled(tmp_path_factory, toolchain) -> dict[str, Path]:
+    tmp = tmp_path_factory.mktemp("schedule")
+    case = load_case(scheduled_case(tmp))
+    dirs = {}
+    for method in ("concentration", "mppic"):
+        dirs[method] = render_case(case, method, tmp / method, toolchain)
+        result = run_case(dirs[method], toolchain=toolchain, watchdog=120)
+        assert result.ok, result.message
+    return dirs
+
+
+@pytest.mark.parametrize("method", ["concentration", "mppic"])
+def test_a_pad_injects_nothing_and_a_shut_in_stops_the_flow(scheduled, method):
+    from harness.results.casedata import load
+
+    data = load(scheduled[method])
+    balance = data.balance
+    injected = balance[data.method.balance.injected]
+    time = balance.iloc[:, 0]
+    assert float(injected[time < 0.5 - 1e-9].max()) == 0  # the pad
+    assert float(injected[time >= 1.5].max() - injected[time >= 1.5].min()) < 1e-12
+    field = "Us" if method == "concentration" else "U"
+    for t, speed in (("0.5", 6e-5 / (0.05 * 0.005)), ("2", 0.0)):
+        value = FoamFile(scheduled[method] / t / field)["boundaryField"]["lower"]["value"]
+        assert value[0] == pytest.approx(speed, abs=1e-12), t
+
+
+def test_mppic_follows_the_schedule_per_port(scheduled):
+    """Within half a parcel of each port's scheduled proppant."""
+    props = FoamFile(
+        scheduled["mppic"]
+        / "2"
+        / "uniform"
+        / "lagrangian"
+        / "kinematicCloud"
+        / "kinematicCloudOutputProperties"
+    )["injectionModel"]
+    # the parcel basis: parcelsPerCell (10) parcels in a 25 mm x 25 mm x 5 mm cell at the
+    # schedule's peak concentration 0.15
+    parcel = 0.15 * 0.025 * 0.025 * 0.005 / 10
+    for name, volume in SCHEDULED.items():
+        got = props[name]["massInjected"] / 2500.0
+        assert abs(got - volume) <= 0.5 * parcel + 1e-15, name
+
+
+def test_the_concentration_method_follows_the_schedule(scheduled):
+    """Its inlet conditions take each step's end value: a step up gains one step's
+    injection, a shut-in loses one, a ramp gains half a step's increase."""
+    from harness.results.casedata import load
+
+    data = load(scheduled["concentration"])
+    got = float(data.balance[data.method.balance.injected].iloc[-1])
+    assert got == pytest.approx(sum(SCHEDULED.values()), rel=2.5e-3)
+
+
+BAD_STAGES = {
+    "stages out of order": (SCHEDULE.replace("start = 1.0", "start = 0.4"), "after the stage"),
+    "a stage past the end": (SCHEDULE.replace("start = 1.5", "start = 2.5"), "endTime"),
+    "an unknown port": (SCHEDULE.replace("stages.ports.upper", "stages.ports.middle"), "not an"),
+    "a first stage that ramps": (SCHEDULE.replace('"pad"', '"pad"\nramp = true'), "cannot ramp"),
+    "a negative rate": (SCHEDULE.replace("rate = 0", "rate = -1"), "allowed range"),
+    "a stage at packing": (SCHEDULE.replace("0.15", "0.59"), "closePacking"),
+    "an unknown key": (SCHEDULE.replace("rate = 0", "rate = 0\nduration = 3"), "unknown keys"),
+}
+
+
+@pytest.mark.parametrize("name", list(BAD_STAGES))
+def test_bad_stages_are_refused_by_name(name, tmp_path):
+    text, words = BAD_STAGES[name]
+    path = case_file(tmp_path, LOWER, UPPER, OUT, end=2.0)
+    path.write_text(path.read_text() + text)
+    with pytest.raises(HarnessError, match=words):
+        load_case(path).validate()
+
+
+def test_a_schedule_needs_ports(tmp_path):
+    path = case_file(tmp_path, end=2.0)
+    path.write_text(path.read_text() + SCHEDULE.split("[stages.ports.upper]")[0])
+    with pytest.raises(HarnessError, match="needs \\[\\[ports\\]\\]"):
+        load_case(path).validate()

@@ -18,7 +18,8 @@ from typing import Any
 from ..closures import Closures
 from ..errors import HarnessError, UsageError
 from .parameters import PARAMETERS, defaults, problems
-from .ports import Port, check_ports, parse_port, port_speed
+from .ports import Port, check_ports, parse_port, port_area
+from .schedule import Stage, check_stages, parse_stage, peak_flow
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 CASES_DIR = REPO_ROOT / "cases"
@@ -53,6 +54,8 @@ class Case:
     #: openings in the walls (harness/case/ports.py); empty: the paper's slot, inlet over
     #: the whole left wall, outlet over the whole right wall
     ports: list[Port] = field(default_factory=list)
+    #: the injection schedule (harness/case/schedule.py); empty: constant injection
+    stages: list[Stage] = field(default_factory=list)
 
     # -- building -----------------------------------------------------------------------------
     def set(self, name: str, value: Any) -> None:
@@ -99,10 +102,10 @@ class Case:
 
     @property
     def inlet_speed(self) -> float:
-        """The fastest slurry speed through an inlet [m/s]."""
+        """The fastest slurry speed through an inlet at any time of its schedule [m/s]."""
         if not self.ports:
             return self.value("inletVelocity")
-        return max(port_speed(self, p) for p in self.ports if p.inlet)
+        return max(peak_flow(self, p) / port_area(self, p) for p in self.ports if p.inlet)
 
     def value(self, name: str) -> float:
         """A numeric parameter as a float."""
@@ -135,6 +138,7 @@ class Case:
             raise HarnessError("a case is either closed or periodic, not both")
         self._check_regions()
         check_ports(self)
+        check_stages(self)
         self._check_size()
         self._check_time_step()
         return self
@@ -220,6 +224,7 @@ CASE_FILE_KEYS = (
     "parameters",
     "regions",
     "ports",
+    "stages",
 )
 REGION_KEYS = ("x0", "y0", "x1", "y1", "C")
 
@@ -232,7 +237,7 @@ def _number(value: Any, what: str) -> float:
 
 def load_case(path: str | Path) -> Case:
     """Read a case file: optional `description`, `reynolds`, `closed`, `periodic`,
-    [parameters], [[regions]], [[ports]]."""
+    [parameters], [[regions]], [[ports]], [[stages]]."""
     path = Path(path)
     if not path.is_file():
         candidate = CASES_DIR / f"{path}.toml" if path.suffix != ".toml" else CASES_DIR / path.name
@@ -269,6 +274,9 @@ def load_case(path: str | Path) -> Case:
     ports = data.get("ports", [])
     if not isinstance(ports, list):
         raise HarnessError(f"case file {path}: ports must be [[ports]] tables")
+    stages = data.get("stages", [])
+    if not isinstance(stages, list):
+        raise HarnessError(f"case file {path}: stages must be [[stages]] tables")
     case = Case(
         name=path.stem,
         description=data.get("description", ""),
@@ -294,6 +302,7 @@ def load_case(path: str | Path) -> Case:
             )
         )
     case.ports = [parse_port(p, f"case file {path}: port {k + 1}") for k, p in enumerate(ports)]
+    case.stages = [parse_stage(s, f"case file {path}: stage {k + 1}") for k, s in enumerate(stages)]
     return case
 
 

@@ -73,6 +73,7 @@ class Case(Protocol):
 
     parameters: dict[str, Any]
     ports: list[Port]
+    stages: list[Any]  # harness.case.schedule.Stage
     closed: bool
     periodic: bool
 
@@ -123,21 +124,37 @@ def edge_on_face_centre(case: Case, port: Port) -> bool:
 
 
 def template_ports(case: Case) -> list[dict[str, Any]]:
-    """What the templates need of each port."""
-    return [
-        {
+    """What the templates need of each port: its flow and concentration as the text of
+    an OpenFOAM Function1 (a number, or a table when a schedule changes them)."""
+    from .schedule import port_series, table_text
+
+    ports = []
+    for p in case.ports:
+        entry: dict[str, Any] = {
             "name": p.name,
             "wall": p.wall,
             "kind": p.kind,
             "inlet": p.inlet,
             "start": p.start,
             "end": p.end,
-            "flow": float(f"{port_flow(case, p):.12g}") if p.inlet else 0.0,
-            "concentration": port_concentration(case, p) if p.inlet else 0.0,
             "real": real_interval(case, p),
         }
-        for p in case.ports
-    ]
+        if p.inlet:
+            series = port_series(case, p)
+            if series is None:
+                entry["flow"] = f"{port_flow(case, p):.12g}"
+                entry["concentration"] = f"{port_concentration(case, p):.12g}"
+                entry["injects"] = port_concentration(case, p) > 0
+                entry["basis"] = f"${p.name}Concentration"
+            else:
+                times, flows, concs = series
+                entry["flow"] = table_text(times, flows)
+                entry["concentration"] = table_text(times, concs)
+                entry["injects"] = max(concs) > 0
+                # MP-PIC's parcel basis: the schedule's peak (only the parcel weight)
+                entry["basis"] = f"{max(concs):.12g}"
+        ports.append(entry)
+    return ports
 
 
 def real_interval(case: Case, port: Port) -> tuple[float, float]:
@@ -262,10 +279,10 @@ def check_ports(case: Case) -> None:
             )
         if len(port_faces(case, port)) == 0:
             h = face_size(case, port.wall)
+            cells = math.ceil(length / (port.end - port.start) - 1e-9)
             raise HarnessError(
                 f"{where} holds no boundary face centre on a {h:g} m grid: widen it or use "
-                f"more cells (at least {math.ceil(length / (port.end - port.start) - 1e-9):d} along "
-                "the wall)"
+                f"more cells (at least {cells:d} along the wall)"
             )
         c = port_concentration(case, port)
         if port.inlet and not (0 <= c < limit):
@@ -291,9 +308,22 @@ def check_ports(case: Case) -> None:
         raise HarnessError("the ports have no inlet: add an inlet port")
 
 
+def function1_values(value: Any) -> list[float]:
+    """The values an OpenFOAM Function1 entry takes: a number, or a `table ((t v) ...)`
+    as foamlib reads it."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return [float(value)]
+    if isinstance(value, (tuple, list)) and len(value) == 2 and value[0] in ("table", "constant"):
+        body = value[1]
+        if value[0] == "constant":
+            return [float(body)]
+        return [float(point[1]) for point in body]
+    raise HarnessError(f"cannot read {value!r} as a number or a Function1 table")
+
+
 def inlets_from_parameters(params: dict[str, Any]) -> list[tuple[str, float, float]]:
-    """(name, flow, concentration) of each inlet port of a rendered case, read from its
-    caseParameters (so an edit there counts); [] for the paper's slot."""
+    """(name, peak flow, peak concentration) of each inlet port of a rendered case, read
+    from its caseParameters (so an edit there counts); [] for the paper's slot."""
     inlets = []
     for key in params:
         if key.endswith("Start") and f"{key[:-5]}End" in params:
@@ -302,8 +332,8 @@ def inlets_from_parameters(params: dict[str, Any]) -> list[tuple[str, float, flo
                 inlets.append(
                     (
                         name,
-                        float(params[f"{name}Flow"]),
-                        float(params.get(f"{name}Concentration", 0.0)),
+                        max(function1_values(params[f"{name}Flow"])),
+                        max(function1_values(params.get(f"{name}Concentration", 0.0))),
                     )
                 )
     return inlets

@@ -66,6 +66,11 @@ int main(int argc, char *argv[])
     while (runTime.run())
     {
         ++runTime;
+        // The inlets' flow and concentration at the new time (a schedule's
+        // Function1s): the pressure equation's flux conditions read Us's
+        // boundary values, the concentration fluxes C's.
+        Us.correctBoundaryConditions();
+        C.correctBoundaryConditions();
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
         if (!controls.prescribedFlow())

@@ -141,7 +141,7 @@ Foam::label Foam::PortInjection<CloudType>::parcelsToInject
         // A run (re)started at time0: what was due before it was given
         integratedTo_ = min(max(time0, 0), duration);
         volumeDue_ = proppantVolume(0, integratedTo_, 10000);
-        parcelsGiven_ = floor(volumeDue_/parcelVolume_ + 1e-9);
+        parcelsGiven_ = floor(volumeDue_/parcelVolume_ + 0.5);
     }
     // The base class holds time0 while a step's share is below one parcel:
     // integrate only what is new
@@ -151,8 +151,9 @@ Foam::label Foam::PortInjection<CloudType>::parcelsToInject
         volumeDue_ += proppantVolume(integratedTo_, t1, 4);
         integratedTo_ = t1;
     }
-    // The tolerance keeps a whole number of parcels from rounding down
-    const label due = floor(volumeDue_/parcelVolume_ + 1e-9);
+    // Rounded to the nearest parcel: the injected proppant stays within half
+    // a parcel of the schedule's
+    const label due = floor(volumeDue_/parcelVolume_ + 0.5);
     const label n = max(due - parcelsGiven_, 0);
     parcelsGiven_ += n;
     return n;

@@ -7,14 +7,15 @@ Class
 
 Description
     Parcels through an inlet port, their number following the port's proppant
-    flow exactly: by time t the port has received floor(N(t)) parcels,
+    flow exactly: by time t the port has received N(t) parcels, rounded to the
+    nearest whole parcel,
 
         N(t) = int_0^t Q(t') C(t') dt' / (nParticle pi/6 d^3),
 
     with Q the slurry flow [m^3/s] and C the proppant volume fraction, both
     Function1s of time (a constant, or a table for an injection schedule).
     The remainder carries over from step to step, so the injected proppant
-    is within one parcel of the schedule's at every time. (OpenFOAM's
+    is within half a parcel of the schedule's at every time. (OpenFOAM's
     patchInjection rounds parcelsPerSecond to a whole number, draws the
     remainder at random, and injects nothing while a step's share is below
     one parcel.) A parcel enters at the port's mean slurry speed Q/A along
