@@ -32,6 +32,30 @@ CASE_II: dict[str, Any] = {
 }
 
 
+#: The paper's Table 1 slot, proppant and injection (SI); its cases differ only in muFluid.
+TABLE_1: dict[str, float] = {
+    "length": 1.0,
+    "height": 0.25,
+    "aperture": 0.005,
+    "rhoFluid": 1000.0,
+    "rhoParticle": 2500.0,
+    "dParticle": 6e-4,
+    "closePacking": 0.6,
+    "inletVelocity": 0.2,
+    "inletConcentration": 0.2,
+}
+
+
+def is_paper_case(params: dict[str, Any]) -> bool:
+    """The paper's slot: Table 1's values, the inlet over the whole left wall (a case with
+    ports writes <port>Start entries into caseParameters)."""
+    try:
+        same = all(np.isclose(float(params[k]), v, rtol=1e-9) for k, v in TABLE_1.items())
+    except (KeyError, ValueError, TypeError):
+        return False
+    return same and not any(k.endswith("Start") and f"{k[:-5]}End" in params for k in params)
+
+
 def reynolds_of(params: dict[str, Any]) -> float | None:
     try:
         return (
@@ -55,7 +79,7 @@ def run_rows(
     """The paper's numbers beside ours for a run of one of the paper's cases; labels maps
     each report label to its method key. Empty for any other case."""
     re = reynolds_of(params)
-    if re is None:
+    if re is None or not is_paper_case(params):
         return []
     rows: list[dict[str, Any]] = []
     for paper_re, speed in SETTLING_SPEED.items():

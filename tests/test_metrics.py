@@ -149,3 +149,22 @@ def test_bed_median_fraction_sees_a_loose_bed():
     assert metrics.bed_mask(c, CCP).sum() == 4 * 10  # the 0.4 cell tops each stack
     assert np.isnan(metrics.bed_median_fraction(np.zeros_like(c), CCP))
     assert not np.isnan(metrics.measure(c, GRID, CCP, THRESHOLD)["bed_median_fraction"])
+
+
+def test_laboratory_metrics():
+    """A bank 4 cells high over the first 30 columns, slurry at 0.2 to x = 0.6 above it,
+    a dilute cloud at 0.015 (7.5 % of the injected 0.2) from 0.6 to 0.8 m."""
+    c = np.zeros((GRID.ny, GRID.nx))
+    c[:, :60] = 0.2
+    c[:, 60:80] = 0.015
+    c[:4, :30] = CCP
+    m = metrics.measure(c, GRID, CCP, THRESHOLD)
+    assert m["bank_length_norm"] == pytest.approx(0.3)
+    assert m["bank_area_norm"] == pytest.approx(4 * 30 / (25 * 100))
+    # the lab threshold 0.05 x 0.2 = 0.01 counts the cloud; suspended_area (0.1) does not
+    assert m["suspended_area_norm"] == pytest.approx((25 * 80 - 4 * 30) / (25 * 100))
+    assert m["suspended_area"] == pytest.approx((25 * 60 - 4 * 30) * GRID.cell_area)
+    # stations: x = 0.25 m holds the bank (4 cells, then 0.2/0.6 of a cell: 0.2 < 0.5 Ccp
+    # ends the stack), x = 0.5 and 0.75 m none
+    assert m["bank_height_x25"] == pytest.approx(4 * GRID.dy)
+    assert m["bank_height_x50"] == 0 and m["bank_height_x75"] == 0

@@ -206,3 +206,8 @@ def test_panel_times():
         "2",
     ]
     assert nearest_times(["0", "1"], target_times(1.0)) == ["1", "1", "1", "1"]
+    # a 30 s run is shown over its own span; the paper's times only for its cases
+    names = [str(t) for t in range(31)]
+    assert nearest_times(names, target_times(30.0)) == ["7", "15", "22", "30"]  # 7.5: first
+    assert nearest_times(names, target_times(30.0, paper=True)) == ["1", "2", "3", "4"]
+    assert nearest_times(TIMES, target_times(4.0, paper=True)) == ["1", "2", "3", "4"]

@@ -18,20 +18,26 @@ DPI = 110
 PAPER_TIMES = (1.0, 2.0, 3.0, 4.0)
 #: name -> caption of every figure of a run report, in page order.
 CAPTIONS = {
-    "fields": "Particle volume fraction, one row per method, columns nearest t = 1, 2, 3, 4 s "
-    "(blue: fluid, white: suspension, red: bank), as the paper's Figures 3-5.",
+    "fields": "Particle volume fraction, one row per method, columns at four times spread "
+    "over the run (t = 1, 2, 3, 4 s in the paper's cases, as its Figures 3-5; blue: fluid, "
+    "white: suspension, red: bank).",
     "difference": "Difference of the two methods' fractions at common times.",
     "fronts": "Slurry fronts against time: solid = top front, dashed = bottom front; shaded, "
     "the 95 % confidence band of an ensemble's mean.",
     "bank_profile": "Bank height along the slot at each method's final time: steps, the bank "
     "cells per column; lines, the area-equivalent packed height.",
+    "laboratory": "What slot experiments measure, against time: the bank's length along the "
+    "bottom (solid), the bank's area (dashed) and the suspension's area (dotted), each over "
+    "the slot's length or area (definitions under Metrics).",
 }
+#: The laboratory figure's series: metric -> line style.
+LAB_SERIES = {"bank_length_norm": "-", "bank_area_norm": "--", "suspended_area_norm": ":"}
 
 
-def target_times(last: float) -> list[float]:
-    """t = 1, 2, 3, 4 s like the paper; a run that ends earlier gets 4 evenly spaced times
-    ending at its last written time."""
-    if last >= PAPER_TIMES[-1] * (1 - 1e-6):
+def target_times(last: float, paper: bool = False) -> list[float]:
+    """Four evenly spaced times ending at the last written time; a paper case that runs to
+    4 s or longer shows t = 1, 2, 3, 4 s like the paper's figures."""
+    if paper and last >= PAPER_TIMES[-1] * (1 - 1e-6):
         return list(PAPER_TIMES)
     return [last * k / 4 for k in (1, 2, 3, 4)]
 
@@ -42,19 +48,23 @@ def nearest_times(names: list[str], targets: list[float]) -> list[str]:
     return [min(usable, key=lambda n: abs(float(n) - t)) for t in targets]
 
 
-def panel_times(fields: dict[str, dict[str, np.ndarray]]) -> dict[str, list[str]]:
+def panel_times(
+    fields: dict[str, dict[str, np.ndarray]], paper: bool = False
+) -> dict[str, list[str]]:
     if not fields:
         return {}
     last = max(float(t) for times in fields.values() for t in times)
-    targets = target_times(last)
+    targets = target_times(last, paper)
     return {lb: nearest_times(list(times), targets) for lb, times in fields.items()}
 
 
-def common_panel_times(fields: dict[str, dict[str, np.ndarray]], a: str, b: str) -> list[str]:
+def common_panel_times(
+    fields: dict[str, dict[str, np.ndarray]], a: str, b: str, paper: bool = False
+) -> list[str]:
     common = [t for t in fields[a] if t in fields[b]]
     if not common:
         return []
-    return nearest_times(common, target_times(max(float(t) for t in common)))
+    return nearest_times(common, target_times(max(float(t) for t in common), paper))
 
 
 def pyplot() -> Any:
@@ -109,7 +119,7 @@ def save(plt: Any, fig: Any, path: Path) -> Path:
 
 def draw_fields(res: Results, path: Path) -> Path | None:
     """Figures 3-5 of the paper: one row per finished label, columns t ~ 1, 2, 3, 4 s."""
-    times = panel_times(res.fields)
+    times = panel_times(res.fields, bool(res.summary.get("paper_case")))
     if not times:
         return None
     cp = res.close_packing
@@ -140,7 +150,7 @@ def draw_difference(res: Results, path: Path) -> Path | None:
     if len(res.fields) != 2:
         return None
     a, b = res.fields
-    names = common_panel_times(res.fields, a, b)
+    names = common_panel_times(res.fields, a, b, bool(res.summary.get("paper_case")))
     names = [n for n in names if res.fields[a][n].shape == res.fields[b][n].shape]
     if not names:
         return None
@@ -194,6 +204,28 @@ def draw_fronts(res: Results, path: Path) -> Path | None:
     ax.set_xlim(left=0)
     ax.grid(alpha=0.3)
     ax.legend()
+    return save(plt, fig, path)
+
+
+def draw_laboratory(res: Results, path: Path) -> Path | None:
+    """The normalised bank length, bank area and suspended area against time."""
+    series = [(lb, res.rows_for(res.metrics, lb)) for lb in res.labels]
+    series = [(lb, df) for lb, df in series if not df.empty and "bank_length_norm" in df]
+    if not series:
+        return None
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(7, 4), layout="constrained")
+    for label, df in series:
+        colour = _colour(res, label)
+        for key, style in LAB_SERIES.items():
+            ax.plot(df["time"], df[key], style, color=colour, label=f"{label}, {key}")
+            _band(ax, df, "time", key, colour)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("fraction of the slot's length or area")
+    ax.set_ylim(0, 1.02)
+    ax.set_xlim(left=0)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="small")
     return save(plt, fig, path)
 
 
@@ -255,6 +287,7 @@ def draw_figures(res: Results, figures: Path) -> dict[str, Path]:
         "difference": draw_difference,
         "fronts": draw_fronts,
         "bank_profile": draw_bank_profile,
+        "laboratory": draw_laboratory,
     }
     drawn = {name: drawers[name](res, figures / f"{name}.png") for name in CAPTIONS}
     return {name: p for name, p in drawn.items() if p is not None}

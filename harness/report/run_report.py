@@ -152,7 +152,7 @@ def sections(res: Results, figures: dict[str, Path]) -> list[Section]:
     out.append(
         Section(
             "Fronts and bank",
-            [figure(n) for n in ("fronts", "bank_profile") if n in figures]
+            [figure(n) for n in ("fronts", "bank_profile", "laboratory") if n in figures]
             or [Note("No metrics to plot.")],
         )
     )
@@ -171,12 +171,8 @@ def sections(res: Results, figures: dict[str, Path]) -> list[Section]:
     out.append(Section("Metrics", blocks))
 
     paper = paper_table(res)
-    out.append(
-        Section(
-            "Paper comparison",
-            [paper] if paper else [Note("The paper gives no numbers for this case.")],
-        )
-    )
+    if paper:  # only the paper's own cases
+        out.append(Section("Paper comparison", [paper]))
 
     meta: list[Block] = [cases_table(res)]
     for title, mapping, key in (

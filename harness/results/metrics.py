@@ -21,6 +21,13 @@ FRONT_BAND = 0.1
 EQUIVALENT_FRACTION = 0.5
 #: A bank face is fitted where the column height lies in this range of the crest height.
 FACE_RANGE = (0.1, 0.9)
+#: The laboratory metrics (slot experiments report these) count a cell as suspended at this
+#: fraction of the injected concentration: a tracer-like threshold, ten times below the
+#: slurry threshold, so the dilute cloud above a bank counts (suspended_area at
+#: SLURRY_FRACTION is reported beside it).
+LAB_SUSPENDED_FRACTION = 0.05
+#: Stations (fractions of the slot length) where the bank height is reported in time.
+STATIONS = (0.25, 0.5, 0.75)
 #: Half-width (cells) of the box average behind the smoothed difference: MP-PIC's cell
 #: fraction carries parcel noise (relative 1/sqrt(parcels per cell), about 0.3 at 10), which
 #: alone makes mean |C - alpha_p| about 0.02 where the methods agree (Re 10); a 3 x 3 average
@@ -48,6 +55,17 @@ DEFINITIONS = {
     f"crest, where h is {FACE_RANGE[0]:.0%}-{FACE_RANGE[1]:.0%} of the crest",
     "bank_downstream_slope": "the same downstream of the crest (negative: the height falls)",
     "suspended_area": "area of the suspended cells [m2]",
+    "bank_length_norm": "length along the bottom of the columns that hold bank cells, over "
+    "the slot length",
+    "bank_area_norm": "area of the bank cells over the slot's area",
+    "suspended_area_norm": f"area of the cells at >= {LAB_SUSPENDED_FRACTION} x the injected "
+    f"concentration that are not bank, over the slot's area (a laboratory threshold; "
+    f"suspended_area uses {SLURRY_FRACTION} x)",
+    **{
+        f"bank_height_x{round(100 * s):02d}": f"area-equivalent bank height [m] of the "
+        f"column at x = {s:g} x the slot length"
+        for s in STATIONS
+    },
     "max_fraction": "the largest particle fraction of a cell",
     "inventory": "particle volume in the slot, sum of fraction x aperture x cell area [m3]",
     "injected": "particle volume that entered through the inlet, from the solver's balance [m3]",
@@ -167,6 +185,13 @@ def measure(
     height = bank_height_profile(c, grid, close_packing)
     equivalent = equivalent_height_profile(c, grid, close_packing)
     up, down = bank_slopes(height, grid)
+    bank = bank_mask(c, close_packing)
+    lab_threshold = threshold / SLURRY_FRACTION * LAB_SUSPENDED_FRACTION
+    slot_area = grid.nx * grid.ny * grid.cell_area
+    stations = {
+        f"bank_height_x{round(100 * s):02d}": float(equivalent[min(grid.nx - 1, int(s * grid.nx))])
+        for s in STATIONS
+    }
     return {
         "top_front": front(c, grid, threshold, "top"),
         "bottom_front": front(c, grid, threshold, "bottom"),
@@ -179,6 +204,12 @@ def measure(
         "bank_upstream_slope": up,
         "bank_downstream_slope": down,
         "suspended_area": float(suspended_mask(c, threshold, close_packing).sum() * grid.cell_area),
+        "bank_length_norm": float(bank.any(axis=0).sum() / grid.nx),
+        "bank_area_norm": float(bank.sum() * grid.cell_area / slot_area),
+        "suspended_area_norm": float(
+            suspended_mask(c, lab_threshold, close_packing).sum() * grid.cell_area / slot_area
+        ),
+        **stations,
         "max_fraction": float(c.max()),
         "inventory": inventory(c, grid, aperture),
     }

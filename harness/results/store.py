@@ -139,6 +139,7 @@ def write_results(cases: list[Measured], out_dir: Path, title: str) -> pd.DataFr
         },
         "versions": versions(),
         "definitions": metrics.DEFINITIONS,
+        "paper_case": paper.is_paper_case(params),
         "paper": paper.run_rows(params, {c.label: c.method.key for c in cases}, table),
     }
     (results / "summary.json").write_text(json.dumps(summary, indent=2, default=_json_default))
