@@ -119,6 +119,7 @@ def _add_render(p: argparse.ArgumentParser) -> None:
 
 
 def _add_verify(p: argparse.ArgumentParser) -> None:
+    from .case.parameters import PARAMETERS
     from .checks.verify import CHECKS
 
     p.add_argument("check", choices=CHECKS)
@@ -130,6 +131,18 @@ def _add_verify(p: argparse.ArgumentParser) -> None:
         type=_fraction,
         metavar="C0",
         help="particle volume fraction of the suspension (below closePacking)",
+    )
+    p.add_argument(
+        "--friction",
+        choices=tuple(PARAMETERS["wallFrictionLaw"].choices),
+        help="hele-shaw check: the wall friction law (default laminar)",
+    )
+    p.add_argument(
+        "--gap-reynolds",
+        type=_positive,
+        metavar="RE",
+        help="hele-shaw check: the gap Reynolds number rho U w / mu of the flow (sets "
+        "the inlet speed; default: the paper's 0.2 m/s)",
     )
     p.add_argument(
         "--scheme",
@@ -492,6 +505,8 @@ def _verify_options(args: argparse.Namespace) -> dict[str, float | str]:
         "diameter": ("settling", "sedimentation"),
         "concentration": ("settling", "sedimentation"),
         "scheme": ("advection",),
+        "friction": ("hele-shaw",),
+        "gap_reynolds": ("hele-shaw",),
     }
     for flag, checks in takes.items():
         value = getattr(args, flag)
@@ -499,10 +514,25 @@ def _verify_options(args: argparse.Namespace) -> dict[str, float | str]:
             continue
         if args.check not in checks:
             raise UsageError(
-                f"--{flag} does not apply to the {args.check} check (it is an "
-                f"option of: {', '.join(checks)})"
+                f"--{flag.replace('_', '-')} does not apply to the {args.check} check (it "
+                f"is an option of: {', '.join(checks)})"
             )
         options[flag] = value
+    if "gap_reynolds" in options:
+        speed_spec = PARAMETERS["inletVelocity"]
+        mu_value = float(options.get("viscosity", base.value("muFluid")))
+        speed = (
+            float(options["gap_reynolds"])
+            * mu_value
+            / (base.value("rhoFluid") * base.value("aperture"))
+        )
+        if speed > speed_spec.high:  # type: ignore[operator]
+            raise HarnessError(
+                f"--gap-reynolds {options['gap_reynolds']:g} needs an inlet speed of "
+                f"{speed:.3g} m/s at muFluid {mu_value:g} Pa s, above inletVelocity's "
+                f"range {speed_spec.describe_range()}: at most "
+                f"{speed_spec.high * base.value('rhoFluid') * base.value('aperture') / mu_value:.3g}"  # type: ignore[operator]
+            )
     mu = PARAMETERS["muFluid"]
     if "viscosity" in options and not mu.low <= float(options["viscosity"]) <= mu.high:  # type: ignore[operator]
         raise HarnessError(

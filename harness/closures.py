@@ -13,6 +13,10 @@ Equations (Zeng & Li 2020):
 - Packing cut-off: 1 below Ccp - width, cubic smooth step to 0 at Ccp.
 - Kynch settling flux of the concentration method: F(C) = C (1 - C) v(C) cut-off(C)
   (C++: settling/kynchSettlingFlux, which tabulates it and takes its Godunov face flux).
+- Slot wall friction over its laminar value, phi(Re_w) at the gap Reynolds number
+  Re_w = rho |u| w / mu: 1 for the laminar law (the cubic law 12 mu/w^2); for Dean's law
+  the larger of the laminar and Dean's (1978) turbulent channel friction,
+  c_f = max(12/Re_w, a Re_w^-b), phi = max(1, a Re_w^(1-b) / 12), a = 0.073, b = 0.25.
 """
 
 from __future__ import annotations
@@ -27,7 +31,7 @@ from numpy.typing import ArrayLike
 from .case.parameters import PARAMETERS
 
 #: The closure constants the C++ library may also take from the registry's defaults.
-OPTIONAL = tuple(name for name, spec in PARAMETERS.items() if spec.optional)
+OPTIONAL = tuple(name for name, spec in PARAMETERS.items() if spec.optional and spec.numeric)
 DEFAULTS = {name: float(PARAMETERS[name].default) for name in OPTIONAL}
 
 
@@ -50,6 +54,9 @@ class Closures:
     max_viscosity_ratio: float = DEFAULTS["maxViscosityRatio"]
     packing_cutoff_width: float = DEFAULTS["packingCutoffWidth"]
     hindered_exponent: float = DEFAULTS["hinderedExponent"]
+    wall_friction_law: str = str(PARAMETERS["wallFrictionLaw"].default)
+    turbulent_friction_coefficient: float = DEFAULTS["turbulentFrictionCoefficient"]
+    turbulent_friction_exponent: float = DEFAULTS["turbulentFrictionExponent"]
 
     @classmethod
     def from_dictionary(cls, d: Mapping[str, Any]) -> Closures:
@@ -62,6 +69,7 @@ class Closures:
             d_particle=float(d["dParticle"]),
             close_packing=float(d["closePacking"]),
             gravity=float(np.linalg.norm(np.asarray(g, dtype=float))),
+            wall_friction_law=str(d.get("wallFrictionLaw", PARAMETERS["wallFrictionLaw"].default)),
             **{
                 snake: float(d.get(key, DEFAULTS[key]))
                 for key, snake in (
@@ -69,6 +77,8 @@ class Closures:
                     ("maxViscosityRatio", "max_viscosity_ratio"),
                     ("packingCutoffWidth", "packing_cutoff_width"),
                     ("hinderedExponent", "hindered_exponent"),
+                    ("turbulentFrictionCoefficient", "turbulent_friction_coefficient"),
+                    ("turbulentFrictionExponent", "turbulent_friction_exponent"),
                 )
             },
         )
@@ -149,6 +159,19 @@ class Closures:
         if c <= 0.0 or c >= self.close_packing:
             return 0.0
         return c * (1.0 - c) * self.settling_speed(c)
+
+    def friction_ratio(self, re_gap: float) -> float:
+        """Wall friction over the laminar cubic law's at gap Reynolds number re_gap."""
+        if self.wall_friction_law == "laminar" or re_gap <= 0.0:
+            return 1.0
+        a, b = self.turbulent_friction_coefficient, self.turbulent_friction_exponent
+        return max(1.0, a * re_gap ** (1.0 - b) / 12.0)
+
+    def friction_pressure_gradient(self, speed: float, aperture: float, mu: float) -> float:
+        """-dp/dx [Pa/m] of clear flow at a mean speed in a slot of the given aperture:
+        12 mu u / w^2 times friction_ratio."""
+        re_gap = self.rho_fluid * speed * aperture / mu
+        return 12.0 * mu * speed / aperture**2 * self.friction_ratio(re_gap)
 
     # -- array versions --------------------------------------------------------------------
     def viscosity_array(self, c: ArrayLike) -> np.ndarray:

@@ -153,3 +153,52 @@ def test_kynch_flux_is_unimodal_and_vanishes_at_packing():
     assert 0.1 < c[peak] < 0.3
     assert np.all(np.diff(f[: peak + 1]) >= 0) and np.all(np.diff(f[peak:]) <= 0)
     assert f[0] == 0.0 and f[-1] == 0.0
+
+
+GAP_REYNOLDS = [1.0, 100.0, 897.0, 900.0, 1000.0, 3000.0, 30000.0, 3e5]
+
+
+@pytest.mark.parametrize("law", ["laminar", "dean"])
+def test_wall_friction_cxx_and_python_agree(toolchain, tmp_path, law):
+    params = tmp_path / "caseParameters"
+    params.write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary; object caseParameters; }\n"
+        "rhoFluid 1000; muFluid 0.001; rhoParticle 2500; dParticle 6e-4;\n"
+        f"closePacking 0.6; gravity (0 -9.81 0); wallFrictionLaw {law};\n"
+    )
+    out = toolchain.run(
+        [
+            str(toolchain.solver("proppantClosureTable")),
+            "-dict",
+            str(params),
+            "-gapReynolds",
+            "(" + " ".join(map(repr, GAP_REYNOLDS)) + ")",
+        ],
+        timeout=60,
+    )
+    assert out.returncode == 0, out.stderr
+    rows = [line.split() for line in out.stdout.splitlines() if line and not line.startswith("#")]
+    py = Closures(**PAPER, wall_friction_law=law)
+    for re, ratio in np.array(rows, dtype=float):
+        assert ratio == pytest.approx(py.friction_ratio(re), rel=1e-12)
+
+
+def test_dean_friction_is_the_correlation_and_continuous():
+    dean = Closures(**PAPER, wall_friction_law="dean")
+    # laminar below the crossing (12/Re = 0.073 Re^-0.25 at Re = (12/0.073)^(4/3) = 898)
+    crossing = (12 / 0.073) ** (4 / 3)
+    assert crossing == pytest.approx(898.0, abs=1.0)
+    assert dean.friction_ratio(0.99 * crossing) == 1.0
+    assert dean.friction_ratio(1.01 * crossing) == pytest.approx(1.01**0.75, rel=1e-9)
+    # above it: Dean's skin friction c_f = 0.073 Re^-1/4; -dp/dx = c_f rho U^2 / w (2 walls)
+    for re in (3000.0, 30000.0):
+        u = re * 1e-3 / (1000.0 * 0.005)
+        cf = 0.073 * re**-0.25
+        assert dean.friction_pressure_gradient(u, 0.005, 1e-3) == pytest.approx(
+            cf * 1000.0 * u**2 / 0.005, rel=1e-12
+        )
+    laminar = Closures(**PAPER)
+    assert laminar.friction_ratio(3e4) == 1.0
+    assert laminar.friction_pressure_gradient(0.2, 0.005, 1e-3) == pytest.approx(
+        12 * 1e-3 * 0.2 / 0.005**2
+    )

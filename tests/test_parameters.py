@@ -85,7 +85,7 @@ def test_closures_take_their_defaults_from_the_registry():
     cl = Closures(rho_fluid=1000.0, mu_fluid=1e-3, rho_particle=2500.0, d_particle=6e-4)
     assert cl.viscosity_exponent == PARAMETERS["viscosityExponent"].default
     assert cl.close_packing == PARAMETERS["closePacking"].default
-    assert set(DEFAULTS) == {n for n, s in PARAMETERS.items() if s.optional}
+    assert set(DEFAULTS) == {n for n, s in PARAMETERS.items() if s.optional and s.numeric}
 
 
 def test_every_entry_is_documented_in_the_dictionary(tmp_path):

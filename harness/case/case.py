@@ -17,6 +17,7 @@ from typing import Any
 
 from ..closures import Closures
 from ..errors import HarnessError, UsageError
+from ..experiments import EXPERIMENTS
 from .parameters import PARAMETERS, defaults, problems
 from .ports import Port, check_ports, parse_port, port_area
 from .schedule import Stage, check_stages, parse_stage, peak_flow
@@ -56,6 +57,8 @@ class Case:
     ports: list[Port] = field(default_factory=list)
     #: the injection schedule (harness/case/schedule.py); empty: constant injection
     stages: list[Stage] = field(default_factory=list)
+    #: laboratory measurements the report shows beside the results (harness/experiments.py)
+    experiment: str = ""
 
     # -- building -----------------------------------------------------------------------------
     def set(self, name: str, value: Any) -> None:
@@ -225,6 +228,7 @@ CASE_FILE_KEYS = (
     "regions",
     "ports",
     "stages",
+    "experiment",
 )
 REGION_KEYS = ("x0", "y0", "x1", "y1", "C")
 
@@ -302,6 +306,13 @@ def load_case(path: str | Path) -> Case:
             )
         )
     case.ports = [parse_port(p, f"case file {path}: port {k + 1}") for k, p in enumerate(ports)]
+    experiment = data.get("experiment", "")
+    if experiment and experiment not in EXPERIMENTS:
+        raise HarnessError(
+            f"case file {path}: experiment = {experiment!r} is not one we hold; known: "
+            f"{', '.join(sorted(EXPERIMENTS))}"
+        )
+    case.experiment = experiment
     case.stages = [parse_stage(s, f"case file {path}: stage {k + 1}") for k, s in enumerate(stages)]
     return case
 

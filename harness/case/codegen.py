@@ -52,6 +52,21 @@ def _enum(spec: Spec) -> list[str]:
         "    return names;",
         "}",
         "",
+        f"//- The registry's default of {spec.name}",
+        f"static const {kind} {spec.name}Default = {kind}::{enum_identifier(str(spec.default))};",
+        "",
+        f"//- {spec.name} from a dictionary"
+        + (", the default where it is absent" if spec.optional else ""),
+        f"inline {kind} read_{spec.name}(const dictionary& dict)",
+        "{",
+        (
+            f"    return {spec.name}Names().getOrDefault({_cxx_string(spec.name)}, dict, "
+            f"{spec.name}Default);"
+            if spec.optional
+            else f"    return {spec.name}Names().get({_cxx_string(spec.name)}, dict);"
+        ),
+        "}",
+        "",
     ]
 
 

@@ -69,6 +69,10 @@ class Spec:
     solver_enum: bool = False
     #: gravity: the magnitude here, the dictionary holds the vector (0 -g 0)
     downward_vector: bool = False
+    #: caseParameters holds the entry only when a case sets another value (an option added
+    #: after the paper's cases, whose dictionaries stay as they were; the solvers take the
+    #: default where it is absent; needs optional)
+    written_when_set: bool = False
 
     @property
     def kind(self) -> type:
@@ -159,6 +163,44 @@ PARAMETERS: dict[str, Spec] = _specs(
     # fluid
     Spec("rhoFluid", 1000.0, "kg/m^3", "carrier fluid density", "fluid", 1.0, 1e5),
     Spec("muFluid", 1e-3, "Pa s", "carrier fluid dynamic viscosity", "fluid", 1e-6, 1e3),
+    Spec(
+        "wallFrictionLaw",
+        "laminar",
+        "",
+        "friction of the fracture faces on the depth-averaged flow: laminar, the cubic law "
+        "12 mu/w^2 at every speed (the paper's); dean, the laminar law up to the gap "
+        "Reynolds number Re_w = rho |u| w / mu at which Dean's (1978) turbulent "
+        "channel-flow friction c_f = turbulentFrictionCoefficient Re_w^-turbulentFriction"
+        "Exponent exceeds it (about 900), Dean's above (continuous: the larger of the two)",
+        "fluid",
+        choices=("laminar", "dean"),
+        solver_enum=True,
+        optional=True,
+        written_when_set=True,
+    ),
+    Spec(
+        "turbulentFrictionCoefficient",
+        0.073,
+        "",
+        "Dean (1978) skin friction c_f = 0.073 Re_w^-0.25 of fully developed turbulent flow "
+        "between parallel plates (Re_w on the bulk speed and the gap)",
+        "fluid",
+        1e-4,
+        1.0,
+        optional=True,
+        written_when_set=True,
+    ),
+    Spec(
+        "turbulentFrictionExponent",
+        0.25,
+        "",
+        "the exponent of Dean's correlation",
+        "fluid",
+        0.0,
+        1.0,
+        optional=True,
+        written_when_set=True,
+    ),
     # proppant and closures
     Spec("rhoParticle", 2500.0, "kg/m^3", "proppant particle density", "proppant", 1.0, 1e5),
     Spec("dParticle", 6e-4, "m", "proppant particle diameter", "proppant", 1e-7, 1e-1),

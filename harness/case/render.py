@@ -97,12 +97,16 @@ def initial_field_text(case: Case) -> dict[str, str]:
 
 
 def parameter_groups(case: Case) -> list[dict]:
-    """The registry's entries with this case's values, section by section."""
+    """The registry's entries with this case's values, section by section (an entry
+    written only when set is left out at its default)."""
     return [
         {
             "title": g.title,
             "entries": [
-                (s, case.parameters[s.name]) for s in PARAMETERS.values() if s.group == g.key
+                (s, case.parameters[s.name])
+                for s in PARAMETERS.values()
+                if s.group == g.key
+                and not (s.written_when_set and case.parameters[s.name] == s.default)
             ],
         }
         for g in GROUPS

@@ -28,7 +28,8 @@ CAPTIONS = {
     "cells per column; lines, the area-equivalent packed height.",
     "laboratory": "What slot experiments measure, against time: the bank's length along the "
     "bottom (solid), the bank's area (dashed) and the suspension's area (dotted), each over "
-    "the slot's length or area (definitions under Metrics).",
+    "the slot's length or area (definitions under Metrics); open markers, a laboratory "
+    "experiment's measurements where the case names one.",
 }
 #: The laboratory figure's series: metric -> line style.
 LAB_SERIES = {"bank_length_norm": "-", "bank_area_norm": "--", "suspended_area_norm": ":"}
@@ -220,6 +221,13 @@ def draw_laboratory(res: Results, path: Path) -> Path | None:
         for key, style in LAB_SERIES.items():
             ax.plot(df["time"], df[key], style, color=colour, label=f"{label}, {key}")
             _band(ax, df, "time", key, colour)
+    rows = (res.summary.get("experiment") or {}).get("rows") or []
+    markers = {"bank_length_norm": "o", "bank_area_norm": "s", "suspended_area_norm": "^"}
+    for key, marker in markers.items():
+        points = [(r["time"], r["measured"]) for r in rows if r["metric"] == key]
+        if points:
+            t, v = zip(*points, strict=True)
+            ax.plot(t, v, marker, color="black", fillstyle="none", label=f"measured, {key}")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("fraction of the slot's length or area")
     ax.set_ylim(0, 1.02)

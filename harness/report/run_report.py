@@ -91,6 +91,24 @@ def paper_table(res: Results) -> Table | None:
     return Table(header, rows)
 
 
+def experiment_table(res: Results) -> Table | None:
+    """Each laboratory measurement beside each label's metric at the nearest written time."""
+    experiment = res.summary.get("experiment") or {}
+    rows = experiment.get("rows") or []
+    if not rows:
+        return None
+    labels = res.labels
+    header = ["metric", "t [s]", "measured"] + [f"ours: {lb}" for lb in labels]
+    return Table(
+        header,
+        [
+            [str(r["metric"]), fmt(r["time"]), fmt(r["measured"])]
+            + [fmt((r.get("ours") or {}).get(lb)) for lb in labels]
+            for r in rows
+        ],
+    )
+
+
 def cases_table(res: Results) -> Table:
     header = ["label", "method", "solver", "status", "runtime [s]", "parcels", "case folder"]
     rows = []
@@ -173,6 +191,21 @@ def sections(res: Results, figures: dict[str, Path]) -> list[Section]:
     paper = paper_table(res)
     if paper:  # only the paper's own cases
         out.append(Section("Paper comparison", [paper]))
+    experiment = experiment_table(res)
+    if experiment is not None:
+        source = str((res.summary.get("experiment") or {}).get("source", ""))
+        out.append(
+            Section(
+                "Experiment",
+                [
+                    Text(
+                        f"Measured: {source}. Ours: each method's metric at the written time "
+                        "nearest to the measurement (also drawn in the laboratory figure)."
+                    ),
+                    experiment,
+                ],
+            )
+        )
 
     meta: list[Block] = [cases_table(res)]
     for title, mapping, key in (

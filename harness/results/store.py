@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from .. import paper
+from .. import experiments, paper
 from ..errors import HarnessError
 from ..toolchain import Toolchain
 from . import metrics
@@ -140,6 +140,13 @@ def write_results(cases: list[Measured], out_dir: Path, title: str) -> pd.DataFr
         "versions": versions(),
         "definitions": metrics.DEFINITIONS,
         "paper_case": paper.is_paper_case(params),
+        "experiment": {
+            "key": str(params.get("experiment", "")),
+            "source": experiments.EXPERIMENTS[str(params["experiment"])].source,
+            "rows": experiments.comparison_rows(str(params["experiment"]), table, labels),
+        }
+        if str(params.get("experiment", "")) in experiments.EXPERIMENTS
+        else None,
         "paper": paper.run_rows(params, {c.label: c.method.key for c in cases}, table),
     }
     (results / "summary.json").write_text(json.dumps(summary, indent=2, default=_json_default))

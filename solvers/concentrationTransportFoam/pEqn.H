@@ -22,7 +22,22 @@
         }
     }
 
-    const surfaceScalarField Mf("mobility", apertureMobility/fvc::interpolate(mu));
+    // Mobility w^3/(12 mu phi): phi, the wall friction over the cubic law's,
+    // at the gap Reynolds number rho |Us| w / mu of the last step's flux
+    // (wallFrictionLaw; 1 for the laminar law)
+    tmp<volScalarField> tfriction(mu);
+    if (closures.flowDependentFriction())
+    {
+        const volScalarField speed
+        (
+            mag(fvc::reconstruct(phiS))/apertureRatio
+        );
+        tfriction = mu*closures.frictionRatio(rho*speed*aperture/mu);
+    }
+    const surfaceScalarField Mf
+    (
+        "mobility", apertureMobility/fvc::interpolate(tfriction())
+    );
 
     const surfaceScalarField phig
     (

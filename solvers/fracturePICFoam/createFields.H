@@ -53,3 +53,6 @@ particleFractionField<basicKinematicMPPICCloud> particleFraction
 );
 
 fluid.setPhaseFraction(particleFraction());
+
+// Each patch injection's proppant against its inlet's slurry flow (1 %)
+checkInjectionRates(kinematicCloud, fluid.U(), caseParameters);

@@ -55,6 +55,7 @@ Description
 #include "packingProjection.H"
 #include "particleFractionField.H"
 #include "EscapedMass.H"
+#include "injectionRateCheck.H"
 
 int main(int argc, char *argv[])
 {

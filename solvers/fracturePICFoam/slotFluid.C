@@ -193,11 +193,17 @@ void Foam::slotFluid::updatePhaseFraction
     // f_wall = 12 mu(alpha_p)/(rho_f w^2) u_f: Poiseuille flow between the
     // fracture faces, with the slurry viscosity of the local particle
     // fraction (Barree-Conway); off, the slot is an open channel.
+    // Beyond the laminar range (wallFrictionLaw dean) the friction grows with
+    // the gap Reynolds number rho_f |u_f| w / mu of the last step's velocity.
     if (controls_.wallFriction())
     {
-        Kwall_ =
-            closures_.viscosity(alphaParticle_)
-           /(rhoFluid_*sqr(controls_.aperture()))*12;
+        const volScalarField mu(closures_.viscosity(alphaParticle_));
+        const dimensionedScalar& w = controls_.aperture();
+        Kwall_ = mu/(rhoFluid_*sqr(w))*12;
+        if (closures_.flowDependentFriction())
+        {
+            Kwall_ *= closures_.frictionRatio(rhoFluid_*mag(U_)*w/mu);
+        }
     }
 }
 

@@ -16,7 +16,8 @@ Description
 
     Columns: C mu viscosity drag(slip=0.01) hinderedSlip packingCutoff
     settlingSpeed kynchFlux tabulatedKynchFlux (SI units; the last three use
-    muFluid of the dictionary).
+    muFluid of the dictionary). With -gapReynolds '(100 3000)': Re and the
+    wall friction ratio (wallFrictionLaw of the dictionary) instead.
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
@@ -36,6 +37,11 @@ int main(int argc, char *argv[])
     argList::addOption("concentrations", "list", "Particle volume fractions");
     argList::addOption("viscosities", "list", "Fluid viscosities [Pa s]");
     argList::addOption("slip", "value", "Slip speed for the drag column [m/s]");
+    argList::addOption
+    (
+        "gapReynolds", "list",
+        "Instead: the wall friction ratio at these gap Reynolds numbers"
+    );
 
     argList args(argc, argv, false, false, false);
 
@@ -50,6 +56,16 @@ int main(int argc, char *argv[])
     const dictionary dict(is);
     const proppantClosures closures(dict);
     const kynchSettlingFlux kynch(closures);
+
+    if (args.found("gapReynolds"))
+    {
+        Info<< setprecision(17) << "# Re frictionRatio" << nl;
+        for (const scalar Re : args.get<scalarList>("gapReynolds"))
+        {
+            Info<< Re << ' ' << closures.frictionRatio(Re) << nl;
+        }
+        return 0;
+    }
 
     const scalarList Cs(args.get<scalarList>("concentrations"));
     const scalarList mus(args.get<scalarList>("viscosities"));

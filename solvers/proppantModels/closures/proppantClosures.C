@@ -21,7 +21,13 @@ Foam::proppantClosures::proppantClosures(const dictionary& dict)
     viscosityExponent_(readParameter(dict, "viscosityExponent")),
     maxViscosityRatio_(readParameter(dict, "maxViscosityRatio")),
     packingCutoffWidth_(readParameter(dict, "packingCutoffWidth")),
-    hinderedExponent_(readParameter(dict, "hinderedExponent"))
+    hinderedExponent_(readParameter(dict, "hinderedExponent")),
+    wallFrictionLaw_(proppantParameters::read_wallFrictionLaw(dict)),
+    turbulentFrictionCoefficient_
+    (
+        readParameter(dict, "turbulentFrictionCoefficient")
+    ),
+    turbulentFrictionExponent_(readParameter(dict, "turbulentFrictionExponent"))
 {}
 
 
@@ -43,6 +49,22 @@ Foam::scalar Foam::proppantClosures::viscosity(const scalar C) const
         return muFluid_*maxViscosityRatio_;
     }
     return muFluid_*min(pow(free, -viscosityExponent_), maxViscosityRatio_);
+}
+
+
+Foam::scalar Foam::proppantClosures::frictionRatio(const scalar Re) const
+{
+    if (!flowDependentFriction() || Re <= 0)
+    {
+        return 1;
+    }
+    // Dean's c_f = a Re^-b over the laminar 12/Re
+    return max
+    (
+        scalar(1),
+        turbulentFrictionCoefficient_
+       *pow(Re, 1 - turbulentFrictionExponent_)/12
+    );
 }
 
 
@@ -145,6 +167,30 @@ Foam::proppantClosures::viscosity(const volScalarField& C) const
         forAll(Cp, facei) { mup[facei] = viscosity(Cp[facei]); }
     }
     return tmu;
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::proppantClosures::frictionRatio(const volScalarField& Re) const
+{
+    tmp<volScalarField> tphi
+    (
+        new volScalarField
+        (
+            IOobject("frictionRatio", Re.mesh().time().timeName(), Re.mesh()),
+            Re.mesh(),
+            dimensionedScalar("one", dimless, 1)
+        )
+    );
+    volScalarField& phi = tphi.ref();
+    forAll(Re, i) { phi[i] = frictionRatio(Re[i]); }
+    forAll(Re.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& Rep = Re.boundaryField()[patchi];
+        fvPatchScalarField& phip = phi.boundaryFieldRef()[patchi];
+        forAll(Rep, facei) { phip[facei] = frictionRatio(Rep[facei]); }
+    }
+    return tphi;
 }
 
 

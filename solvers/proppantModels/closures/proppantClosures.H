@@ -20,7 +20,13 @@ Description
       - the hindered terminal slip speed v(C) that solves D(v) v = g',
         g' = (1 - rho_f/rho_p)|g|, by safeguarded Newton iteration;
       - the packing cut-off f(C): 1 below Ccp - packingCutoffWidth, a cubic
-        smooth step to 0 at Ccp, so settling stops smoothly at close packing.
+        smooth step to 0 at Ccp, so settling stops smoothly at close packing;
+      - the slot wall friction over its laminar (cubic-law) value at the gap
+        Reynolds number Re_w = rho |u| w / mu: 1 for wallFrictionLaw laminar
+        (the paper's); for dean the larger of the laminar skin friction
+        12/Re_w and Dean's (1978) turbulent channel-flow correlation
+        a Re_w^-b (a = 0.073, b = 0.25), phi = max(1, a Re_w^(1-b)/12):
+        continuous, laminar below Re_w of about 900.
 
     All coefficients come from one dictionary (the case's caseParameters),
     read through the parameter registry (readParameter: its ranges, and its
@@ -38,6 +44,7 @@ Description
 
 #include "dictionary.H"
 #include "volFields.H"
+#include "proppantParameterRegistry.H"
 
 namespace Foam
 {
@@ -56,6 +63,9 @@ class proppantClosures
         scalar maxViscosityRatio_;
         scalar packingCutoffWidth_;
         scalar hinderedExponent_;
+        proppantParameters::wallFrictionLawType wallFrictionLaw_;
+        scalar turbulentFrictionCoefficient_;
+        scalar turbulentFrictionExponent_;
 
 
 public:
@@ -100,6 +110,18 @@ public:
         //- Smooth packing cut-off in [0, 1]: 1 far from packing, 0 at Ccp
         scalar packingCutoff(const scalar C) const;
 
+        //- Wall friction over the laminar cubic law's at gap Reynolds
+        //  number Re = rho |u| w / mu
+        scalar frictionRatio(const scalar Re) const;
+
+        //- Whether the friction depends on the flow (not the laminar law)
+        bool flowDependentFriction() const
+        {
+            return
+                wallFrictionLaw_
+             != proppantParameters::wallFrictionLawType::LAMINAR;
+        }
+
         //- Settling (slip) speed used by the concentration method [m/s]
         scalar settlingSpeed(const scalar C) const
         {
@@ -110,6 +132,7 @@ public:
     // Closures on fields
 
         tmp<volScalarField> viscosity(const volScalarField& C) const;
+        tmp<volScalarField> frictionRatio(const volScalarField& Re) const;
         tmp<volScalarField> settlingSpeed(const volScalarField& C) const;
 };
 

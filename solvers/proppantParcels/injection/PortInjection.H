@@ -117,6 +117,16 @@ public:
 
     virtual void updateMesh();
 
+    //- The port's slurry flow [m^3/s] and proppant fraction at a time
+    scalar flowRate(const scalar time) const
+    {
+        return flowRate_.value(time);
+    }
+    scalar concentration(const scalar time) const
+    {
+        return concentration_.value(time);
+    }
+
     //- Whole parcels due by time1 and not yet given
     virtual label parcelsToInject(const scalar time0, const scalar time1);
 
