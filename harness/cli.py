@@ -526,12 +526,13 @@ def _verify_options(args: argparse.Namespace) -> dict[str, float | str]:
             * mu_value
             / (base.value("rhoFluid") * base.value("aperture"))
         )
-        if speed > speed_spec.high:  # type: ignore[operator]
+        top = float(speed_spec.high)  # type: ignore[arg-type]
+        if speed > top:
+            most = top * base.value("rhoFluid") * base.value("aperture") / mu_value
             raise HarnessError(
                 f"--gap-reynolds {options['gap_reynolds']:g} needs an inlet speed of "
                 f"{speed:.3g} m/s at muFluid {mu_value:g} Pa s, above inletVelocity's "
-                f"range {speed_spec.describe_range()}: at most "
-                f"{speed_spec.high * base.value('rhoFluid') * base.value('aperture') / mu_value:.3g}"  # type: ignore[operator]
+                f"range {speed_spec.describe_range()}: at most {most:.3g}"
             )
     mu = PARAMETERS["muFluid"]
     if "viscosity" in options and not mu.low <= float(options["viscosity"]) <= mu.high:  # type: ignore[operator]

@@ -185,9 +185,9 @@ def test_wall_friction_cxx_and_python_agree(toolchain, tmp_path, law):
 
 def test_dean_friction_is_the_correlation_and_continuous():
     dean = Closures(**PAPER, wall_friction_law="dean")
-    # laminar below the crossing (12/Re = 0.073 Re^-0.25 at Re = (12/0.073)^(4/3) = 898)
+    # laminar below the crossing (12/Re = 0.073 Re^-0.25 at Re = (12/0.073)^(4/3) = 900.5)
     crossing = (12 / 0.073) ** (4 / 3)
-    assert crossing == pytest.approx(898.0, abs=1.0)
+    assert crossing == pytest.approx(900.5, abs=0.1)
     assert dean.friction_ratio(0.99 * crossing) == 1.0
     assert dean.friction_ratio(1.01 * crossing) == pytest.approx(1.01**0.75, rel=1e-9)
     # above it: Dean's skin friction c_f = 0.073 Re^-1/4; -dp/dx = c_f rho U^2 / w (2 walls)

@@ -89,7 +89,11 @@ def test_closures_take_their_defaults_from_the_registry():
 
 
 def test_every_entry_is_documented_in_the_dictionary(tmp_path):
-    case_dir = render_case(paper_case(1000), "concentration", tmp_path / "c")
+    case = paper_case(1000)
+    for spec in PARAMETERS.values():  # entries written only when set: set them
+        if spec.written_when_set:
+            case.set(spec.name, spec.choices[-1] if spec.choices else spec.low)
+    case_dir = render_case(case, "concentration", tmp_path / "c")
     text = (case_dir / "constant" / "caseParameters").read_text()
     lines = text.splitlines()
     for name, spec in PARAMETERS.items():
@@ -174,3 +178,21 @@ def test_each_solver_refuses_each_of_its_relations_at_start_up(meshed_cases, too
         edits.append((entries, "Parameter " + words))
     edits.append(({"maxParticleCourant": 1e-3}, "maxParticleCourant"))  # the step check
     assert not start_up_refusals(meshed_cases[method], toolchain, method, edits)
+
+
+def test_options_added_after_the_paper_stay_out_of_its_dictionaries(tmp_path):
+    """The paper cases render as before: an entry written only when set is absent at its
+    default (the solvers default it) and present once a case sets it."""
+    late = [s for s in PARAMETERS.values() if s.written_when_set]
+    assert {s.name for s in late} >= {"wallFrictionLaw", "turbulentFrictionCoefficient"}
+    assert all(s.optional for s in late)
+    text = (
+        render_case(paper_case(1000), "concentration", tmp_path / "a")
+        / "constant"
+        / "caseParameters"
+    ).read_text()
+    assert not any(line.startswith(s.name + " ") for s in late for line in text.splitlines())
+    case = paper_case(1000)
+    case.set("wallFrictionLaw", "dean")
+    text = (render_case(case, "mppic", tmp_path / "b") / "constant" / "caseParameters").read_text()
+    assert any(line.split() == ["wallFrictionLaw", "dean;"] for line in text.splitlines())

@@ -364,3 +364,37 @@ def test_a_schedule_needs_ports(tmp_path):
     path.write_text(path.read_text() + SCHEDULE.split("[stages.ports.upper]")[0])
     with pytest.raises(HarnessError, match="needs \\[\\[ports\\]\\]"):
         load_case(path).validate()
+
+
+@pytest.mark.parametrize(
+    "case_name, old, new",
+    [
+        # a port's injection edited alone: twice the flow of its fluid inlet
+        ("ports", "flowRate        $lowerFlow;", "flowRate        1.2e-4;"),
+        # the paper's inlet: parcels per second multiplied by the height once more (what a
+        # user who edited the geometry by hand found: 4.4 x the proppant)
+        (
+            "paper",
+            "parcelsPerSecond #eval{ $inletVelocity*",
+            "parcelsPerSecond #eval{ 2*$inletVelocity*",
+        ),
+    ],
+)
+def test_mppic_refuses_an_injection_its_inlet_flow_does_not_carry(
+    tmp_path, toolchain, case_name, old, new
+):
+    if case_name == "ports":
+        case = load_case(case_file(tmp_path, LOWER, OUT, end=0.1))
+    else:
+        case = load_case("paper-re1000")
+        case.set("endTime", 0.1)
+        case.set("writeInterval", 0.1)
+    dest = render_case(case, "mppic", tmp_path / "m", toolchain)
+    cloud = dest / "constant" / "kinematicCloudProperties"
+    text = cloud.read_text()
+    assert old in text
+    cloud.write_text(text.replace(old, new))
+    result = run_case(dest, toolchain=toolchain, watchdog=60)
+    assert not result.ok
+    log = (dest / "log.fracturePICFoam").read_text()
+    assert "make 0/U, constant/kinematicCloudProperties and constant/caseParameters agree" in log

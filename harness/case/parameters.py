@@ -171,7 +171,7 @@ PARAMETERS: dict[str, Spec] = _specs(
         "12 mu/w^2 at every speed (the paper's); dean, the laminar law up to the gap "
         "Reynolds number Re_w = rho |u| w / mu at which Dean's (1978) turbulent "
         "channel-flow friction c_f = turbulentFrictionCoefficient Re_w^-turbulentFriction"
-        "Exponent exceeds it (about 900), Dean's above (continuous: the larger of the two)",
+        "Exponent exceeds it (900.5), Dean's above (continuous: the larger of the two)",
         "fluid",
         choices=("laminar", "dean"),
         solver_enum=True,

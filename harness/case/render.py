@@ -142,6 +142,7 @@ def _sources(method: str) -> dict[Path, Path]:
 def render_case(case: Case, method: str, dest: Path, toolchain: Toolchain | None = None) -> Path:
     """Write the OpenFOAM case of `case` for `method` into dest (which must not exist)."""
     record = method_record(method)
+    case = case.for_method(method)  # its [method] overrides: a case renders as it runs
     case.validate((method,))
     dest = check_path(Path(dest), "case folder")
     if dest.exists() and any(dest.iterdir()):

@@ -401,6 +401,89 @@ def time_step_rows(mode: str, out_dir: Path, quiet: bool, watchdog: float) -> li
     ]
 
 
+# ------------------------------------------------------------------ laboratory
+
+#: The laboratory case: the Chun et al. (2020) slot; --quick runs it shortened and coarse.
+LAB_CASE = "chun2020-slot"
+LAB_RUN: dict[str, dict[str, Any]] = {
+    "full": {},
+    "quick": {"cells": (60, 15), "end_time": 10.0, "write_interval": 2.5},
+}
+#: The injected proppant of each port against its schedule's (MP-PIC: within half a
+#: parcel, which is far below this at the case's parcel counts).
+LAB_MASS_TOLERANCE = 1e-3
+
+
+def laboratory_rows(mode: str, out_dir: Path, quiet: bool, watchdog: float) -> list[Row]:
+    """The laboratory case, both methods: each port's injected proppant against its
+    schedule (checked), and each measured point of the experiment beside ours (reported:
+    the experiment states no uncertainty, and no closure constant is fitted to it)."""
+    from ..case.case import load_case
+    from ..case.schedule import injected_volume
+    from ..experiments import comparison_rows
+    from ..results.fields import read_balance
+    from ..run import pipeline
+
+    case = load_case(LAB_CASE)
+    setup = LAB_RUN[mode]
+    if setup:
+        case.set("cellsX", setup["cells"][0])
+        case.set("cellsY", setup["cells"][1])
+        case.set("endTime", setup["end_time"])
+        case.set("writeInterval", setup["write_interval"])
+    outcome = pipeline.run_batch({"laboratory": case}, out_dir, quiet, watchdog)["laboratory"]
+    rows: list[Row] = []
+    end = case.value("endTime")
+    for summary in outcome.summaries:
+        method = summary.method
+        if not summary.ok:
+            message = "; ".join(r.message for r in summary.results if r.message)
+            rows.append(
+                Row("laboratory", f"{method.label}: run", None, None, None, None, False, message)
+            )
+            continue
+        case_dir = outcome.run_dir / method.key
+        expected = sum(injected_volume(case, p, end) for p in case.ports if p.inlet)
+        balance = read_balance(case_dir)
+        injected = float(balance[method.balance.injected].iloc[-1])
+        if method.balance.unit == "kg":
+            injected /= case.value("rhoParticle")
+        rel = abs(injected - expected) / expected
+        rows.append(
+            Row(
+                "laboratory",
+                f"{method.label}: proppant injected by {end:g} s [m3]",
+                injected,
+                expected,
+                rel,
+                LAB_MASS_TOLERANCE,
+                rel <= LAB_MASS_TOLERANCE,
+                "the ports' schedules integrated",
+            )
+        )
+    metrics_csv = outcome.run_dir / "results" / "metrics.csv"
+    if metrics_csv.is_file():
+        table = pd.read_csv(metrics_csv)
+        labels = [str(x) for x in table["label"].unique()]
+        for r in comparison_rows(case.experiment, table, labels):
+            for label, ours in r["ours"].items():
+                if ours is None:
+                    continue
+                rows.append(
+                    Row(
+                        "laboratory",
+                        f"{r['metric']} at {r['time']:g} s, {label}",
+                        ours,
+                        r["measured"],
+                        abs(ours - r["measured"]) / r["measured"],
+                        None,
+                        None,
+                        "Chun et al. (2020) measured; reported, not enforced",
+                    )
+                )
+    return rows
+
+
 # ------------------------------------------------------------------ report
 
 
@@ -528,6 +611,10 @@ def validate(
         v.rows += time_step_rows(mode, out_dir / "time-step-study", quiet, watchdog)
     except HarnessError as exc:
         v.rows.append(Row("time-step", "time-step study", None, None, None, None, False, str(exc)))
+    try:
+        v.rows += laboratory_rows(mode, out_dir / "laboratory", quiet, watchdog)
+    except HarnessError as exc:
+        v.rows.append(Row("laboratory", "laboratory case", None, None, None, None, False, str(exc)))
     try:
         v.rows += paper_rows(mode, out_dir / "paper", quiet, watchdog, seeds)
     except HarnessError as exc:

@@ -26,7 +26,7 @@ Description
         (the paper's); for dean the larger of the laminar skin friction
         12/Re_w and Dean's (1978) turbulent channel-flow correlation
         a Re_w^-b (a = 0.073, b = 0.25), phi = max(1, a Re_w^(1-b)/12):
-        continuous, laminar below Re_w of about 900.
+        continuous, laminar below Re_w = 900.5.
 
     All coefficients come from one dictionary (the case's caseParameters),
     read through the parameter registry (readParameter: its ranges, and its
