@@ -59,8 +59,11 @@ def test_every_parameter_reaches_the_case_dictionary(tmp_path):
     case = paper_case(100)
     case_dir = render_case(case, "concentration", tmp_path / "c")
     d = FoamFile(case_dir / "constant" / "caseParameters")
-    for name in PARAMETERS:
-        assert name in d, name
+    for name, spec in PARAMETERS.items():
+        # an option added after the paper's cases is written once a case sets it
+        assert (name in d) != (spec.written_when_set and case.parameters[name] == spec.default), (
+            name
+        )
     assert float(d["muFluid"]) == pytest.approx(0.01)
     assert list(d["gravity"]) == [0, -9.81, 0]
 

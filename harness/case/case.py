@@ -2,11 +2,13 @@
 initial regions, and the case files under cases/ that describe one.
 
 A case file (TOML) names a starting point and overrides; `--set name=value` overrides on
-the command line; `--re N` sets muFluid = rhoFluid U w / N.
+the command line; `--re N` sets muFluid = rhoFluid U w / N. Its `[concentration]` and
+`[mppic]` tables override parameters for that method only (say, a mesh per method).
 """
 
 from __future__ import annotations
 
+import copy
 import math
 import re
 import tomllib
@@ -18,6 +20,7 @@ from typing import Any
 from ..closures import Closures
 from ..errors import HarnessError, UsageError
 from ..experiments import EXPERIMENTS
+from .methods import KEYS, METHODS
 from .parameters import PARAMETERS, defaults, problems
 from .ports import Port, check_ports, parse_port, port_area
 from .schedule import Stage, check_stages, parse_stage, peak_flow
@@ -59,21 +62,51 @@ class Case:
     stages: list[Stage] = field(default_factory=list)
     #: laboratory measurements the report shows beside the results (harness/experiments.py)
     experiment: str = ""
+    #: method key -> name -> value for that method only (a case file's [concentration] and
+    #: [mppic] tables), over `parameters`; for_method applies them
+    method_parameters: dict[str, dict[str, Any]] = field(default_factory=dict)
 
     # -- building -----------------------------------------------------------------------------
     def set(self, name: str, value: Any) -> None:
-        spec = PARAMETERS.get(name)
-        if spec is None:
+        self.parameters[name] = coerce(name, value)
+
+    def set_for_method(self, method: str, name: str, value: Any) -> None:
+        """Override one parameter for one method only."""
+        known_method(method)
+        if name in SHARED:
             raise HarnessError(
-                f"unknown parameter '{name}'; allowed names: {', '.join(sorted(PARAMETERS))}"
+                f"[{method}] '{name}': the slot ({', '.join(SHARED)}) is the same for both "
+                "methods (they are compared over it); set it in [parameters]"
             )
         try:
-            self.parameters[name] = spec.coerce(value)
-        except (TypeError, ValueError):
-            raise HarnessError(
-                f"parameter '{name}' = {value!r} is not a valid {spec.kind.__name__}; "
-                f"allowed: {spec.describe_range()}"
-            ) from None
+            value = coerce(name, value)
+        except HarnessError as exc:
+            raise HarnessError(f"[{method}] {exc}") from None
+        problem = PARAMETERS[name].problem(value)
+        if problem:
+            raise HarnessError(f"[{method}] {problem}")
+        self.method_parameters.setdefault(method, {})[name] = value
+
+    def for_method(self, method: str) -> Case:
+        """The case as `method` runs it: a copy with that method's overrides applied (and
+        none left, so it renders and validates as a plain case)."""
+        known_method(method)
+        case = copy.deepcopy(self)
+        case.method_parameters = {}
+        for name, value in self.method_parameters.get(method, {}).items():
+            case.set(name, value)
+        return case
+
+    def drop_method_overrides(self, names: tuple[str, ...]) -> list[str]:
+        """Remove these names from every method's overrides; '[method] name' of each
+        removed."""
+        dropped = []
+        for method, values in self.method_parameters.items():
+            for name in names:
+                if values.pop(name, None) is not None:
+                    dropped.append(f"[{method}] {name}")
+        self.method_parameters = {m: v for m, v in self.method_parameters.items() if v}
+        return dropped
 
     def set_reynolds(self, re: float) -> None:
         """muFluid = rhoFluid * inletVelocity * aperture / Re (the paper's definition); the
@@ -121,7 +154,12 @@ class Case:
     # -- checking -----------------------------------------------------------------------------
     def validate(self, methods: tuple[str, ...] = ()) -> Case:
         """Refuse what no method can run (and, for the methods given, their own relations;
-        empty: every method's)."""
+        empty: every method's). With per-method overrides, each method's own case is
+        checked (for_method)."""
+        if self.method_parameters:
+            for m in methods or KEYS:
+                self._validate_method(m)
+            return self
         if not NAME.fullmatch(self.name):
             raise HarnessError(
                 f"case name {self.name!r} may hold only letters, digits and . _ - (it names "
@@ -145,6 +183,18 @@ class Case:
         self._check_size()
         self._check_time_step()
         return self
+
+    def _validate_method(self, method: str) -> None:
+        try:
+            self.for_method(method).validate((method,))
+        except HarnessError as exc:
+            own = self.method_parameters.get(method)
+            if not own:
+                raise
+            # say which method's case broke it: its overrides may be the cause
+            raise type(exc)(
+                f"{exc} (the {method} case, with its [{method}] {', '.join(own)})"
+            ) from None
 
     def _check_regions(self) -> None:
         packing = self.value("closePacking")
@@ -212,6 +262,31 @@ def machine_memory() -> int | None:
     return None
 
 
+#: Parameters both methods must share: the slot they are compared over.
+SHARED = ("length", "height", "aperture")
+
+
+def coerce(name: str, value: Any) -> Any:
+    """value as parameter name's registry type; unknown names and bad types refused."""
+    spec = PARAMETERS.get(name)
+    if spec is None:
+        raise HarnessError(
+            f"unknown parameter '{name}'; allowed names: {', '.join(sorted(PARAMETERS))}"
+        )
+    try:
+        return spec.coerce(value)
+    except (TypeError, ValueError):
+        raise HarnessError(
+            f"parameter '{name}' = {value!r} is not a valid {spec.kind.__name__}; "
+            f"allowed: {spec.describe_range()}"
+        ) from None
+
+
+def known_method(method: str) -> None:
+    if method not in METHODS:
+        raise HarnessError(f"method '{method}' is not one of {', '.join(KEYS)}")
+
+
 def parse_assignment(text: str) -> tuple[str, str]:
     if "=" not in text:
         raise HarnessError(f"--set expects name=value, got {text!r}")
@@ -229,6 +304,7 @@ CASE_FILE_KEYS = (
     "ports",
     "stages",
     "experiment",
+    *KEYS,  # [concentration], [mppic]: that method's parameter overrides
 )
 REGION_KEYS = ("x0", "y0", "x1", "y1", "C")
 
@@ -241,7 +317,8 @@ def _number(value: Any, what: str) -> float:
 
 def load_case(path: str | Path) -> Case:
     """Read a case file: optional `description`, `reynolds`, `closed`, `periodic`,
-    [parameters], [[regions]], [[ports]], [[stages]]."""
+    [parameters], [[regions]], [[ports]], [[stages]], and a table per method
+    ([concentration], [mppic]) of parameters for that method only."""
     path = Path(path)
     if not path.is_file():
         candidate = CASES_DIR / f"{path}.toml" if path.suffix != ".toml" else CASES_DIR / path.name
@@ -259,7 +336,8 @@ def load_case(path: str | Path) -> Case:
     unknown = set(data) - set(CASE_FILE_KEYS)
     if unknown:
         raise HarnessError(
-            f"case file {path}: unknown keys {sorted(unknown)}; allowed: {sorted(CASE_FILE_KEYS)}"
+            f"case file {path}: unknown keys {sorted(unknown)}; allowed: {sorted(CASE_FILE_KEYS)} "
+            f"(a table of one method's own parameters is named by its key: {', '.join(KEYS)})"
         )
     for key in ("closed", "periodic"):
         if key in data and not isinstance(data[key], bool):
@@ -314,7 +392,24 @@ def load_case(path: str | Path) -> Case:
         )
     case.experiment = experiment
     case.stages = [parse_stage(s, f"case file {path}: stage {k + 1}") for k, s in enumerate(stages)]
+    _load_method_tables(case, data, path)
     return case
+
+
+def _load_method_tables(case: Case, data: dict[str, Any], path: Path) -> None:
+    for method in KEYS:
+        table = data.get(method, {})
+        if not isinstance(table, dict):
+            raise HarnessError(
+                f"case file {path}: [{method}] must be a table of name = value (parameters "
+                f"for the {method} method only); allowed tables: "
+                + ", ".join(f"[{k}]" for k in KEYS)
+            )
+        for name, value in table.items():
+            try:
+                case.set_for_method(method, name, value)
+            except HarnessError as exc:
+                raise HarnessError(f"case file {path}: {exc}") from None
 
 
 PAPER_CASE = "paper-re1000"
@@ -364,25 +459,50 @@ class Overrides:
             clash = [e for e in entries if e in given]
             if flag_value is not None and clash:
                 raise UsageError(f"{flag} and --set {clash[0]} both set {clash[0]}; give one")
+        notes = []
+        # The command line sets both methods: a per-method override of the same entry
+        # would otherwise silently win over it.
         for name, value in given.items():
             case.set(name, value)
-        notes = []
+            notes += _drop_overrides(case, (name,), f"--set {name}")
         if self.cells is not None:
             case.set("cellsX", self.cells[0])
             case.set("cellsY", self.cells[1])
+            notes += _drop_overrides(case, ("cellsX", "cellsY"), "--cells")
         if self.end_time is not None:
             case.set("endTime", self.end_time)
-            if "writeInterval" not in given and case.value("writeInterval") > self.end_time:
-                case.set("writeInterval", self.end_time)
-                notes.append(
-                    f"writeInterval lowered to the end time {self.end_time:g} s "
-                    "(--end-time; give --set writeInterval=... to choose it)"
-                )
+            notes += _drop_overrides(case, ("endTime",), "--end-time")
+            if "writeInterval" not in given:
+                notes += _lower_write_interval(case, self.end_time)
         if self.reynolds is not None:
             case.set_reynolds(self.reynolds)
+            notes += _drop_overrides(case, ("muFluid",), "--re")
         if paper:
             name_paper_case(case)
         return notes
+
+
+def _drop_overrides(case: Case, names: tuple[str, ...], flag: str) -> list[str]:
+    dropped = case.drop_method_overrides(names)
+    if not dropped:
+        return []
+    return [f"{flag} sets both methods: the case file's {', '.join(dropped)} no longer apply"]
+
+
+def _lower_write_interval(case: Case, end_time: float) -> list[str]:
+    """--end-time lowers a longer writeInterval (the case's and each method's) to it."""
+    notes = []
+    if case.value("writeInterval") > end_time:
+        case.set("writeInterval", end_time)
+        notes.append(
+            f"writeInterval lowered to the end time {end_time:g} s "
+            "(--end-time; give --set writeInterval=... to choose it)"
+        )
+    for method, values in case.method_parameters.items():
+        if float(values.get("writeInterval", 0.0)) > end_time:
+            values["writeInterval"] = coerce("writeInterval", end_time)
+            notes.append(f"[{method}] writeInterval lowered to the end time {end_time:g} s")
+    return notes
 
 
 def build_case(

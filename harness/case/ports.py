@@ -123,40 +123,6 @@ def edge_on_face_centre(case: Case, port: Port) -> bool:
     return any(abs(x / h - 0.5 - round(x / h - 0.5)) < 1e-6 for x in (port.start, port.end))
 
 
-def template_ports(case: Case) -> list[dict[str, Any]]:
-    """What the templates need of each port: its flow and concentration as the text of
-    an OpenFOAM Function1 (a number, or a table when a schedule changes them)."""
-    from .schedule import port_series, table_text
-
-    ports = []
-    for p in case.ports:
-        entry: dict[str, Any] = {
-            "name": p.name,
-            "wall": p.wall,
-            "kind": p.kind,
-            "inlet": p.inlet,
-            "start": p.start,
-            "end": p.end,
-            "real": real_interval(case, p),
-        }
-        if p.inlet:
-            series = port_series(case, p)
-            if series is None:
-                entry["flow"] = f"{port_flow(case, p):.12g}"
-                entry["concentration"] = f"{port_concentration(case, p):.12g}"
-                entry["injects"] = port_concentration(case, p) > 0
-                entry["basis"] = f"${p.name}Concentration"
-            else:
-                times, flows, concs = series
-                entry["flow"] = table_text(times, flows)
-                entry["concentration"] = table_text(times, concs)
-                entry["injects"] = max(concs) > 0
-                # MP-PIC's parcel basis: the schedule's peak (only the parcel weight)
-                entry["basis"] = f"{max(concs):.12g}"
-        ports.append(entry)
-    return ports
-
-
 def real_interval(case: Case, port: Port) -> tuple[float, float]:
     """The port as the mesh holds it: from the first face's low edge to the last's high."""
     faces = port_faces(case, port)

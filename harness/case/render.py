@@ -23,7 +23,8 @@ from ..toolchain import Toolchain
 from .case import REPO_ROOT, Case
 from .methods import method as method_record
 from .parameters import GROUPS, PARAMETERS
-from .ports import template_ports, wall_patches
+from .ports import port_concentration, port_flow, real_interval, wall_patches
+from .schedule import port_series, table_text
 
 TEMPLATES = REPO_ROOT / "templates"
 EXECUTABLE = {"Allrun", "Allclean"}
@@ -35,6 +36,38 @@ _ONLY_IF = {
     "topoSetDict.j2": lambda case: bool(case.ports),
     "createPatchDict.j2": lambda case: bool(case.ports),
 }
+
+
+def template_ports(case: Case) -> list[dict[str, Any]]:
+    """What the templates need of each port: its flow and concentration as the text of
+    an OpenFOAM Function1 (a number, or a table when a schedule changes them)."""
+    ports = []
+    for p in case.ports:
+        entry: dict[str, Any] = {
+            "name": p.name,
+            "wall": p.wall,
+            "kind": p.kind,
+            "inlet": p.inlet,
+            "start": p.start,
+            "end": p.end,
+            "real": real_interval(case, p),
+        }
+        if p.inlet:
+            series = port_series(case, p)
+            if series is None:
+                entry["flow"] = f"{port_flow(case, p):.12g}"
+                entry["concentration"] = f"{port_concentration(case, p):.12g}"
+                entry["injects"] = port_concentration(case, p) > 0
+                entry["basis"] = f"${p.name}Concentration"
+            else:
+                times, flows, concs = series
+                entry["flow"] = table_text(times, flows)
+                entry["concentration"] = table_text(times, concs)
+                entry["injects"] = max(concs) > 0
+                # MP-PIC's parcel basis: the schedule's peak (only the parcel weight)
+                entry["basis"] = f"{max(concs):.12g}"
+        ports.append(entry)
+    return ports
 
 
 def initial_parcel_groups(case: Case) -> list[dict]:

@@ -23,13 +23,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from ..errors import HarnessError
 from .parameters import Spec
-
-if TYPE_CHECKING:
-    from .ports import Case, Port
+from .ports import PORT_FIELDS, Case, Port, port_concentration, port_flow
 
 #: The numbers of a stage, each declared once.
 STAGE_FIELDS: dict[str, Spec] = {
@@ -87,8 +85,6 @@ def _number(value: Any, spec: Spec, where: str) -> float:
 
 
 def parse_stage(data: Any, where: str) -> Stage:
-    from .ports import PORT_FIELDS
-
     if not isinstance(data, dict):
         raise HarnessError(f"{where} must be a [[stages]] table")
     unknown = sorted(set(data) - set(STAGE_KEYS))
@@ -168,8 +164,6 @@ def check_stages(case: Case) -> None:
 def port_series(case: Case, port: Port) -> tuple[list[float], list[float], list[float]] | None:
     """The port's schedule as piecewise-linear points (times, flows, concentrations);
     None when its flow and concentration never change."""
-    from .ports import port_concentration, port_flow
-
     q0, c0 = port_flow(case, port), port_concentration(case, port)
     if not case.stages:
         return None
@@ -217,8 +211,6 @@ def table_text(times: list[float], values: list[float]) -> str:
 def injected_volume(case: Case, port: Port, t: float) -> float:
     """Proppant volume [m^3] the port's schedule injects over [0, t]: the integral of
     flow x concentration (Simpson on each linear piece: exact for their product)."""
-    from .ports import port_concentration, port_flow
-
     series = port_series(case, port)
     if series is None:
         return port_flow(case, port) * port_concentration(case, port) * t
@@ -241,7 +233,5 @@ def injected_volume(case: Case, port: Port, t: float) -> float:
 
 def peak_flow(case: Case, port: Port) -> float:
     """The largest flow the port's schedule reaches [m^3/s]."""
-    from .ports import port_flow
-
     series = port_series(case, port)
     return max(series[1]) if series else port_flow(case, port)

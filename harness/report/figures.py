@@ -10,6 +10,7 @@ from typing import Any
 import numpy as np
 
 from ..results.ensemble import CI
+from ..results.remap import on_common_grid
 from ..results.store import Results
 from .blocks import fmt
 
@@ -21,7 +22,8 @@ CAPTIONS = {
     "fields": "Particle volume fraction, one row per method, columns at four times spread "
     "over the run (t = 1, 2, 3, 4 s in the paper's cases, as its Figures 3-5; blue: fluid, "
     "white: suspension, red: bank).",
-    "difference": "Difference of the two methods' fractions at common times.",
+    "difference": "Difference of the two methods' fractions at common times (on the coarser "
+    "of their grids in each direction where their meshes differ).",
     "fronts": "Slurry fronts against time: solid = top front, dashed = bottom front; shaded, "
     "the 95 % confidence band of an ensemble's mean.",
     "bank_profile": "Bank height along the slot at each method's final time: steps, the bank "
@@ -147,18 +149,19 @@ def draw_fields(res: Results, path: Path) -> Path | None:
 
 
 def draw_difference(res: Results, path: Path) -> Path | None:
-    """(first label - second label) at common written times; only with two finished labels."""
+    """(first label - second label) at common written times, on the coarser of the two grids
+    in each direction (as difference.csv); only with two finished labels."""
     if len(res.fields) != 2:
         return None
     a, b = res.fields
     names = common_panel_times(res.fields, a, b, bool(res.summary.get("paper_case")))
-    names = [n for n in names if res.fields[a][n].shape == res.fields[b][n].shape]
     if not names:
         return None
     cp = res.close_packing
     plt, fig, axes = _panel_grid(1, len(names))
     for col, name in enumerate(names):
-        d = res.fields[a][name] - res.fields[b][name]
+        fa, fb = on_common_grid(res.fields[a][name], res.fields[b][name])
+        d = fa - fb
         ax = axes[0, col]
         im = ax.imshow(
             d,

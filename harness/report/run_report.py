@@ -77,6 +77,26 @@ def difference_table(res: Results) -> Table | None:
     return Table(header, [[fmt(last["time"])] + [_with_band(last, c) for c in DIFFERENCE_COLUMNS]])
 
 
+def _meshes(res: Results) -> dict[str, str]:
+    return {lb: f"{g['nx']} x {g['ny']}" for lb, g in res.grids.items()}
+
+
+def _meshes_differ(res: Results) -> bool:
+    return len(set(_meshes(res).values())) > 1
+
+
+def _mesh_note(res: Results) -> str:
+    """Where the methods ran on different meshes, the grid their difference is taken on."""
+    if not _meshes_differ(res):
+        return ""
+    nx = min(int(g["nx"]) for g in res.grids.values())
+    ny = min(int(g["ny"]) for g in res.grids.values())
+    return (
+        f" (on the common {nx} x {ny} grid: each field averaged conservatively onto the "
+        "coarser mesh in each direction)"
+    )
+
+
 def paper_table(res: Results) -> Table | None:
     entries = res.summary.get("paper") or []
     if not entries:
@@ -178,7 +198,10 @@ def sections(res: Results, figures: dict[str, Path]) -> list[Section]:
     blocks: list[Block] = []
     for table, intro in (
         (metrics_table(res), "Final-time metrics per method:"),
-        (difference_table(res), "Difference between the methods at the final common time:"),
+        (
+            difference_table(res),
+            "Difference between the methods at the final common time" + _mesh_note(res) + ":",
+        ),
     ):
         if table is not None:
             blocks += [Text(intro), table]
@@ -211,6 +234,7 @@ def sections(res: Results, figures: dict[str, Path]) -> list[Section]:
     for title, mapping, key in (
         ("Parameters (SI)", res.summary.get("parameters"), "parameter"),
         ("Grid", res.grid, "grid"),
+        ("Mesh of each method (nx x ny)", _meshes(res) if _meshes_differ(res) else {}, "label"),
         ("Versions", res.summary.get("versions"), "software"),
     ):
         table = mapping_table(mapping or {}, key)

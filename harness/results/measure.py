@@ -10,6 +10,7 @@ from ..errors import HarnessError
 from . import metrics
 from .casedata import CaseData
 from .ensemble import Ensemble, aggregate
+from .remap import on_common_grid
 
 #: A case measured: one run, or an ensemble of runs differing in their seed.
 Measured = CaseData | Ensemble
@@ -47,24 +48,26 @@ def measure_case(data: Measured) -> pd.DataFrame:
 
 
 def check_comparable(a: Measured, b: Measured) -> None:
-    """Two cases can be compared cell by cell: the same grid, named where it differs."""
+    """Two cases can be compared when they describe the same slot (named where it
+    differs); their meshes may differ (difference_table compares on the coarser)."""
     ga, gb = a.require_grid(), b.require_grid()
     differ = [
         f"{name} {getattr(ga, name):g} vs {getattr(gb, name):g}"
-        for name in ("nx", "ny", "length", "height", "aperture")
+        for name in ("length", "height", "aperture")
         if getattr(ga, name) != getattr(gb, name)
     ]
     if differ:
         raise HarnessError(
-            f"{a.label} and {b.label} are on different grids ("
+            f"{a.label} and {b.label} describe different slots ("
             + ", ".join(differ)
-            + "); compare needs the same mesh"
+            + "); compare needs the same length, height and aperture (the meshes may differ)"
         )
 
 
 def difference_table(a: Measured, b: Measured) -> pd.DataFrame:
-    """metrics.difference at every time both cases wrote (against an ensemble: the mean
-    over its members, each compared with the other case, and the 95 % half-width)."""
+    """metrics.difference at every time both cases wrote, on the coarser of the two grids in
+    each direction (remap.py; the grids themselves when equal). Against an ensemble: the
+    mean over its members, each compared with the other case, and the 95 % half-width."""
     check_comparable(a, b)
     if isinstance(b, Ensemble):
         return aggregate([difference_table(a, m) for m in b.finished], "").drop(columns="label")
@@ -74,13 +77,9 @@ def difference_table(a: Measured, b: Measured) -> pd.DataFrame:
     for t in a.times:
         match = [u for u in b.times if np.isclose(float(u), float(t))]
         if match:
+            fa, fb = on_common_grid(a.fractions[t], b.fractions[match[0]])
             rows.append(
-                {
-                    "time": float(t),
-                    **metrics.difference(
-                        a.fractions[t], b.fractions[match[0]], a.close_packing, a.threshold
-                    ),
-                }
+                {"time": float(t), **metrics.difference(fa, fb, a.close_packing, a.threshold)}
             )
     return pd.DataFrame(rows)
 

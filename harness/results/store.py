@@ -1,10 +1,12 @@
 """The results folder of a comparison, written once and read back by the report:
 
 out_dir/results/
-  summary.json       labels, per-case status and metadata, parameters, grid, versions,
-                     metric definitions, the paper's numbers beside ours
+  summary.json       labels, per-case status and metadata, parameters, grid (and each
+                     label's nx, ny: grids), versions, metric definitions, the paper's
+                     numbers beside ours
   metrics.csv        one row per label and written time (results.measure)
-  difference.csv     two finished cases: metrics.difference at their common times
+  difference.csv     two finished cases: metrics.difference at their common times, on
+                     the coarser of their grids
   bank_profile.csv   the bank height along the slot at each label's final time
   fields.npz         the particle fraction of every label and time, keyed "label@time"
 """
@@ -137,6 +139,8 @@ def write_results(cases: list[Measured], out_dir: Path, title: str) -> pd.DataFr
             "ny": grid.ny,
             "close_packing": cases[0].close_packing,
         },
+        # each label's own mesh (the methods may run on different ones)
+        "grids": {c.label: {"nx": c.grid.nx, "ny": c.grid.ny} for c in cases if c.grid},
         "versions": versions(),
         "definitions": metrics.DEFINITIONS,
         "paper_case": paper.is_paper_case(params),
@@ -174,6 +178,11 @@ class Results:
     @property
     def grid(self) -> dict[str, Any]:
         return dict(self.summary.get("grid", {}))
+
+    @property
+    def grids(self) -> dict[str, dict[str, Any]]:
+        """Each label's mesh (nx, ny); none in results folders written before it was kept."""
+        return dict(self.summary.get("grids") or {})
 
     @property
     def close_packing(self) -> float:

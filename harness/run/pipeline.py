@@ -188,9 +188,10 @@ def analyse(
 
 
 def member_cases(case: Case, method: str, seeds: int) -> dict[str, Case]:
-    """Folder name -> case of one method: the case itself, or one per seed s0 .. s0 +
-    seeds - 1 for a Lagrangian method, s0 the case's randomSeed (so the first member is the
-    single run's)."""
+    """Folder name -> case of one method: the case as that method runs it (its own
+    overrides applied), or one per seed s0 .. s0 + seeds - 1 for a Lagrangian method, s0
+    the case's randomSeed (so the first member is the single run's)."""
+    case = case.for_method(method)
     if seeds <= 1 or not METHODS[method].lagrangian:
         return {method: case}
     first = int(case.value("randomSeed"))
