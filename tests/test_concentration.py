@@ -169,3 +169,58 @@ def test_a_settled_bed_stays_at_close_packing_in_a_closed_box(tmp_path):
     assert largest <= 0.6 + 0.005, largest
     fv = (Path(r.case_dir) / "system" / "fvSolution").read_text()
     assert "p_rghRefPoint" in fv and "p_rghRefCell" not in fv
+
+
+BOX = """
+description = "closed box: a 2D sedimentation in the Chun et al. slot's gap"
+closed = true
+[parameters]
+length = 0.6
+height = 0.3048
+aperture = 0.00762
+cellsX = 80
+cellsY = 40
+rhoParticle = 2550.0
+dParticle = 4.5e-4
+closePacking = 0.62
+inletConcentration = 0.0
+inletVelocity = 0.0
+initialConcentration = 0.07
+endTime = 8.0
+writeInterval = 2.0
+"""
+
+
+def alternations(c: np.ndarray, jump: float = 0.01) -> int:
+    """The most sign changes of the x-difference in any row, counting steps > jump: a row
+    whose neighbouring columns alternate has one per column."""
+    d = np.diff(c, axis=1)
+    flips = (d[:, 1:] * d[:, :-1] < 0) & (np.minimum(abs(d[:, 1:]), abs(d[:, :-1])) > jump)
+    return int(flips.sum(axis=1).max())
+
+
+@pytest.mark.parametrize("buoyancy_number, smooth", [(None, True), (100.0, False)])
+def test_a_settling_bed_top_does_not_alternate_between_columns(tmp_path, buoyancy_number, smooth):
+    """The bed top in a 7.6 mm gap at 1 mPa s: the buoyancy exchange between side-by-side
+    cells evens out a density difference at about 1e3 1/s, faster than the 5 ms step. The
+    solver splits such steps (maxBuoyancyNumber); without the split (a limit of 100) the
+    columns alternate, as on the old solver (71 of 80 columns in a row)."""
+    from harness.case.case import load_case
+    from harness.results.casedata import load
+    from harness.run import pipeline
+
+    path = tmp_path / "box.toml"
+    path.write_text(BOX)
+    case = load_case(path)
+    if buoyancy_number is not None:
+        case.set("maxBuoyancyNumber", buoyancy_number)
+    outcome = pipeline.run(case, METHOD, tmp_path / "run", quiet=True)
+    assert outcome.ok
+    data = load(tmp_path / "run" / METHOD)
+    final = data.fractions[data.times[-1]]
+    # a settled bed at close packing under the clear fluid in both
+    assert final[0].min() > 0.6 and final[-1].max() < 1e-3
+    if smooth:
+        assert alternations(final) <= 4
+    else:
+        assert alternations(final) > 40

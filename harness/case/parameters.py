@@ -442,6 +442,23 @@ PARAMETERS: dict[str, Spec] = _specs(
         1e3,
     ),
     Spec(
+        "maxBuoyancyNumber",
+        4.0,
+        "",
+        "the concentration method's step is split into pressure-and-concentration "
+        "sub-steps so that dt times the buoyancy exchange rate stays below this: the rate "
+        "2 (w^2/12 mu) g (rho_p - rho_f) |dC/dy| dy^2/dx^2 at which the flow that a density "
+        "difference between side-by-side cells drives evens it out (fast where a steep bed "
+        "top meets a low viscosity; an explicit step past it makes neighbouring columns "
+        "alternate). The rate is an upper estimate: a 2D sedimentation box stays smooth "
+        "at 7.9 and alternates at 15.8, so 4 keeps a margin of 2",
+        "numerics",
+        1e-3,
+        100.0,
+        optional=True,
+        written_when_set=True,
+    ),
+    Spec(
         "maxCourant",
         0.5,
         "",

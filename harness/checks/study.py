@@ -171,6 +171,10 @@ def grid_study(
             ("parcelsPerCell", base.value("parcelsPerCell") * (ny / coarse) ** parcel_exponent),
         ):
             case.set(name, value)
+        # the study sets these for both methods: a case file's [method] tables would win
+        case.drop_method_overrides(
+            ("cellsX", "cellsY", "endTime", "writeInterval", "parcelsPerCell")
+        )
         cases[f"grid-{nx}x{ny}"] = case
     return refinement_study(cases, ratios[0], spatial_orders(), out_dir, quiet, watchdog, methods)
 
@@ -194,5 +198,6 @@ def time_step_study(
         case = copy.deepcopy(base)
         for name, value in (("deltaT", dt / k), ("endTime", end_time), ("writeInterval", end_time)):
             case.set(name, value)
+        case.drop_method_overrides(("deltaT", "endTime", "writeInterval"))
         cases[f"dt-{dt / k:g}"] = case
     return refinement_study(cases, 2.0, TIME_ORDER, out_dir, quiet, watchdog)

@@ -20,11 +20,10 @@
     {
         sumPhi += settlingWaveSum;
     }
-    const scalar CoNum =
-        0.5*gMax(sumPhi/capacity)
-       *runTime.deltaTValue();
+    // (stepDt: this part of the time step, buoyancySubSteps.H)
+    const scalar CoNum = 0.5*gMax(sumPhi/capacity)*stepDt;
     const label nSub = max(1, label(std::ceil(CoNum/controls.maxCourant())));
-    const scalar dt = runTime.deltaTValue()/nSub;
+    const scalar dt = stepDt/nSub;
 
     // Faces the bounded-flux limiter touched in this step.
     label nLimitedFaces = 0;

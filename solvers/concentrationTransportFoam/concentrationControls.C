@@ -24,6 +24,7 @@ Foam::concentrationControls::concentrationControls
     slurryViscosity_(caseParameters.get<Switch>("slurryViscosity")),
     leakOffRate_(readParameter(caseParameters, "leakOffRate")),
     maxCourant_(readParameter(caseParameters, "maxCourant")),
+    maxBuoyancyNumber_(readParameter(caseParameters, "maxBuoyancyNumber")),
     flowModel_(flowModelNames().get("flowModel", caseParameters)),
     boundedConvectionMode_
     (

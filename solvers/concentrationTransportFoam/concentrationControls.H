@@ -46,6 +46,7 @@ class concentrationControls
         Switch slurryViscosity_;
         scalar leakOffRate_;
         scalar maxCourant_;
+        scalar maxBuoyancyNumber_;
         proppantParameters::flowModelType flowModel_;
         proppantParameters::boundedConvectionType boundedConvectionMode_;
         bool hasConvectionBounds_;
@@ -92,6 +93,7 @@ public:
 
         //- Courant limit of the explicit update (sub-cycled above)
         scalar maxCourant() const { return maxCourant_; }
+        scalar maxBuoyancyNumber() const { return maxBuoyancyNumber_; }
 
         //- Three-stage SSP Runge-Kutta (else forward Euler)
         bool rungeKutta3() const { return rungeKutta3_; }

@@ -73,16 +73,23 @@ int main(int argc, char *argv[])
         C.correctBoundaryConditions();
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        if (!controls.prescribedFlow())
+        #include "buoyancySubSteps.H"
+        for (label part = 0; part < nBuoyancy; ++part)
         {
-            #include "pEqn.H"
-        }
-        #include "CEqn.H"
-        {
+            if (!controls.prescribedFlow())
+            {
+                #include "pEqn.H"
+            }
+            #include "CEqn.H"
             addProfiling(properties, "concentrationTransport::properties");
             #include "updateProperties.H"
-            #include "writeBalance.H"
         }
+        if (nBuoyancy > 1)
+        {
+            Info<< "Buoyancy exchange rate " << buoyancyRate << " 1/s: "
+                << nBuoyancy << " pressure-concentration sub-steps" << nl;
+        }
+        #include "writeBalance.H"
 
         runTime.write();
 

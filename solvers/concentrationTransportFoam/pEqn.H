@@ -95,8 +95,22 @@
         )
     );
     solverControls.set("relTol", 0);
+    // Near rest (a settled bed, the sub-steps of buoyancySubSteps.H) the
+    // target can fall below the round-off floor the last solve reached, and
+    // GAMG would cycle to its 1000 iterations without gaining a digit: twice
+    // that floor is as good as the solver gets.
+    solverControls.set
+    (
+        "tolerance",
+        max
+        (
+            solverControls.get<scalar>("tolerance"),
+            min(2*p_rghLastFinalResidual, controls.maxFinalResidual())
+        )
+    );
     const SolverPerformance<scalar> sp(pEqn.solve(solverControls));
     p_rghLastInitialResidual = sp.initialResidual();
+    p_rghLastFinalResidual = sp.finalResidual();
     if (sp.initialResidual() > controls.fullSolveAboveResidual())
     {
         pEqn.solve(mesh.solver(p_rgh.select(true)));
