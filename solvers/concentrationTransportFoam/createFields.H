@@ -181,8 +181,8 @@ volVectorField Up
 // Pressure solve (pEqn.H): the last step's initial residual, and the solved
 // pressures of the last steps, newest first, for the extrapolated start.
 scalar p_rghLastInitialResidual = GREAT;
-// The round-off floor the last solve reached (pEqn.H)
-scalar p_rghLastFinalResidual = 0;
+// The round-off floor of the pressure solve, once one has stalled (pEqn.H)
+scalar p_rghRoundOff = 0;
 List<scalarField> p_rghHistory(controls.pressureExtrapolationOrder() + 1);
 label p_rghHistorySize = 0;
 

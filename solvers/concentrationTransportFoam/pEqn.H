@@ -96,21 +96,29 @@
     );
     solverControls.set("relTol", 0);
     // Near rest (a settled bed, the sub-steps of buoyancySubSteps.H) the
-    // target can fall below the round-off floor the last solve reached, and
-    // GAMG would cycle to its 1000 iterations without gaining a digit: twice
-    // that floor is as good as the solver gets.
+    // target can lie below the round-off floor of the solve, and GAMG would
+    // cycle to its 1000 iterations without gaining a digit. A solve that does
+    // not converge in 100 cycles (2-3 are usual) has found that floor; twice
+    // it is the target from then on.
     solverControls.set
     (
         "tolerance",
         max
         (
             solverControls.get<scalar>("tolerance"),
-            min(2*p_rghLastFinalResidual, controls.maxFinalResidual())
+            min(2*p_rghRoundOff, controls.maxFinalResidual())
         )
     );
+    if (!solverControls.found("maxIter"))
+    {
+        solverControls.set("maxIter", 100);
+    }
     const SolverPerformance<scalar> sp(pEqn.solve(solverControls));
     p_rghLastInitialResidual = sp.initialResidual();
-    p_rghLastFinalResidual = sp.finalResidual();
+    if (!sp.converged())
+    {
+        p_rghRoundOff = max(p_rghRoundOff, sp.finalResidual());
+    }
     if (sp.initialResidual() > controls.fullSolveAboveResidual())
     {
         pEqn.solve(mesh.solver(p_rgh.select(true)));
