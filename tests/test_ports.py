@@ -113,17 +113,21 @@ def boundary(case_dir: Path) -> dict[str, int]:
     return {m[0]: int(m[1]) for m in re.findall(r"(\w+)\s*\{[^}]*?nFaces\s+(\d+)", text)}
 
 
-@pytest.fixture(scope="module")
-def finished(tmp_path_factory, toolchain) -> dict[str, Path]:
-    """Both methods of the four-port slot, 0.5 s."""
-    tmp = tmp_path_factory.mktemp("ports")
-    case = load_case(case_file(tmp, LOWER, UPPER, FLOOR, OUT))
+def run_both(case, tmp: Path, toolchain) -> dict[str, Path]:
+    """Both methods' cases rendered into tmp and run with plain ./Allrun."""
     dirs = {}
     for method in ("concentration", "mppic"):
         dirs[method] = render_case(case, method, tmp / method, toolchain)
         result = run_case(dirs[method], toolchain=toolchain, watchdog=120)
         assert result.ok, result.message
     return dirs
+
+
+@pytest.fixture(scope="module")
+def finished(tmp_path_factory, toolchain) -> dict[str, Path]:
+    """Both methods of the four-port slot, 0.5 s."""
+    tmp = tmp_path_factory.mktemp("ports")
+    return run_both(load_case(case_file(tmp, LOWER, UPPER, FLOOR, OUT)), tmp, toolchain)
 
 
 @pytest.mark.parametrize("method", ["concentration", "mppic"])
@@ -286,13 +290,7 @@ def test_the_schedules_integral(tmp_path):
 @pytest.fixture(scope="module")
 def scheduled(tmp_path_factory, toolchain) -> dict[str, Path]:
     tmp = tmp_path_factory.mktemp("schedule")
-    case = load_case(scheduled_case(tmp))
-    dirs = {}
-    for method in ("concentration", "mppic"):
-        dirs[method] = render_case(case, method, tmp / method, toolchain)
-        result = run_case(dirs[method], toolchain=toolchain, watchdog=120)
-        assert result.ok, result.message
-    return dirs
+    return run_both(load_case(scheduled_case(tmp)), tmp, toolchain)
 
 
 @pytest.mark.parametrize("method", ["concentration", "mppic"])

@@ -146,75 +146,73 @@ Foam::scalar Foam::proppantClosures::packingCutoff(const scalar C) const
 }
 
 
-Foam::tmp<Foam::volScalarField>
-Foam::proppantClosures::viscosity(const volScalarField& C) const
+namespace
 {
-    tmp<volScalarField> tmu
+
+// A point closure applied to every cell and boundary face of a field
+template<class Closure>
+Foam::tmp<Foam::volScalarField> cellByCell
+(
+    const Foam::volScalarField& x,
+    const Foam::word& name,
+    const Foam::dimensionSet& dims,
+    const Closure& closure
+)
+{
+    using namespace Foam;
+    tmp<volScalarField> tresult
     (
         new volScalarField
         (
-            IOobject("muSlurry", C.mesh().time().timeName(), C.mesh()),
-            C.mesh(),
-            dimensionedScalar("muFluid", dimDynamicViscosity, muFluid_)
+            IOobject(name, x.mesh().time().timeName(), x.mesh()),
+            x.mesh(),
+            dimensionedScalar(name, dims, Zero)
         )
     );
-    volScalarField& mu = tmu.ref();
-    forAll(C, i) { mu[i] = viscosity(C[i]); }
-    forAll(C.boundaryField(), patchi)
+    volScalarField& result = tresult.ref();
+    forAll(x, i) { result[i] = closure(x[i]); }
+    forAll(x.boundaryField(), patchi)
     {
-        const fvPatchScalarField& Cp = C.boundaryField()[patchi];
-        fvPatchScalarField& mup = mu.boundaryFieldRef()[patchi];
-        forAll(Cp, facei) { mup[facei] = viscosity(Cp[facei]); }
+        const fvPatchScalarField& xp = x.boundaryField()[patchi];
+        fvPatchScalarField& rp = result.boundaryFieldRef()[patchi];
+        forAll(xp, facei) { rp[facei] = closure(xp[facei]); }
     }
-    return tmu;
+    return tresult;
+}
+
+} // End anonymous namespace
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::proppantClosures::viscosity(const volScalarField& C) const
+{
+    return cellByCell
+    (
+        C, "muSlurry", dimDynamicViscosity,
+        [this](const scalar c) { return viscosity(c); }
+    );
 }
 
 
 Foam::tmp<Foam::volScalarField>
 Foam::proppantClosures::frictionRatio(const volScalarField& Re) const
 {
-    tmp<volScalarField> tphi
+    return cellByCell
     (
-        new volScalarField
-        (
-            IOobject("frictionRatio", Re.mesh().time().timeName(), Re.mesh()),
-            Re.mesh(),
-            dimensionedScalar("one", dimless, 1)
-        )
+        Re, "frictionRatio", dimless,
+        [this](const scalar r) { return frictionRatio(r); }
     );
-    volScalarField& phi = tphi.ref();
-    forAll(Re, i) { phi[i] = frictionRatio(Re[i]); }
-    forAll(Re.boundaryField(), patchi)
-    {
-        const fvPatchScalarField& Rep = Re.boundaryField()[patchi];
-        fvPatchScalarField& phip = phi.boundaryFieldRef()[patchi];
-        forAll(Rep, facei) { phip[facei] = frictionRatio(Rep[facei]); }
-    }
-    return tphi;
 }
 
 
 Foam::tmp<Foam::volScalarField>
 Foam::proppantClosures::settlingSpeed(const volScalarField& C) const
 {
-    tmp<volScalarField> tv
+    return cellByCell
     (
-        new volScalarField
-        (
-            IOobject("settlingSpeed", C.mesh().time().timeName(), C.mesh()),
-            C.mesh(),
-            dimensionedScalar("zero", dimVelocity, Zero)
-        )
+        C, "settlingSpeed", dimVelocity,
+        [this](const scalar c) { return settlingSpeed(c); }
     );
-    volScalarField& v = tv.ref();
-    forAll(C, i) { v[i] = settlingSpeed(C[i]); }
-    forAll(C.boundaryField(), patchi)
-    {
-        const fvPatchScalarField& Cp = C.boundaryField()[patchi];
-        fvPatchScalarField& vp = v.boundaryFieldRef()[patchi];
-        forAll(Cp, facei) { vp[facei] = settlingSpeed(Cp[facei]); }
-    }
-    return tv;
 }
 
 
