@@ -443,7 +443,7 @@ PARAMETERS: dict[str, Spec] = _specs(
     ),
     Spec(
         "maxBuoyancyNumber",
-        4.0,
+        6.0,
         "",
         "the concentration method's step is split into pressure-and-concentration "
         "sub-steps so that dt times the buoyancy exchange rate stays below this: the rate "
@@ -451,7 +451,7 @@ PARAMETERS: dict[str, Spec] = _specs(
         "difference between side-by-side cells drives evens it out (fast where a steep bed "
         "top meets a low viscosity; an explicit step past it makes neighbouring columns "
         "alternate). The rate is an upper estimate: a 2D sedimentation box stays smooth "
-        "at 7.9 and alternates at 15.8, so 4 keeps a margin of 2",
+        "at 7.9 and alternates at 15.8; at 6 the paper cases need no sub-step",
         "numerics",
         1e-3,
         100.0,
