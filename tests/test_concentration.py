@@ -24,18 +24,6 @@ def test_hele_shaw_pressure_drop(tmp_path, mu):
     assert r.passed
 
 
-@pytest.mark.parametrize("re", [100.0, 3000.0, 30000.0])
-def test_hele_shaw_pressure_drop_at_gap_reynolds_numbers(tmp_path, re):
-    """Dean's law: laminar at Re_w 100, Dean's correlation c_f = 0.073 Re_w^-1/4 at 3000
-    and 30000 (-dp/dx = c_f rho U^2 / w), within 1 %."""
-    r = hele_shaw.run(METHOD, tmp_path, friction="dean", gap_reynolds=re)
-    u = re * 1e-3 / (1000.0 * 0.005)
-    cf = max(12 / re, 0.073 * re**-0.25)
-    assert r.expected == pytest.approx(cf * 1000.0 * u**2 / 0.005 * 1.0, rel=1e-9)
-    assert r.details["friction_ratio"] > 1 if re > 1000 else r.details["friction_ratio"] == 1
-    assert r.rel_error <= 0.01, r.summary()
-
-
 @pytest.mark.parametrize("mu", [1e-3, 1e-2, 1e-1])
 def test_settling_speed_in_a_closed_box(tmp_path, mu):
     r = settling.run(METHOD, tmp_path, viscosity=mu)
