@@ -3,6 +3,7 @@ and the proppant each injects in both methods, and the specifications refused.""
 
 from __future__ import annotations
 
+import itertools
 import re
 from pathlib import Path
 
@@ -283,8 +284,29 @@ def test_the_schedules_integral(tmp_path):
     for port in (lower, upper):
         assert injected_volume(case, port, 2.0) == pytest.approx(SCHEDULED[port.name], rel=1e-6)
         assert injected_volume(case, port, 0.5 * (1 - 1e-8)) == pytest.approx(0, abs=1e-15)
-    _, flows, concs = port_series(case, upper)
+    times, flows, concs = port_series(case, upper)
     assert flows[0] == pytest.approx(5e-5) and min(flows) == 0 and concs[0] == 0
+    assert all(b > a for a, b in itertools.pairwise(times))  # a table's times
+    # the ramp reaches 0.15 where the shut-in starts
+    k = max(i for i, x in enumerate(times) if x < 1.5)
+    assert concs[k] == pytest.approx(0.15) and flows[k] == pytest.approx(3e-5)
+
+
+def test_a_last_stage_that_ramps_ends_at_the_end_time(tmp_path):
+    from harness.case.schedule import injected_volume, port_series
+
+    path = case_file(tmp_path, LOWER, OUT, end=2.0, name="ramped")
+    path.write_text(
+        path.read_text()
+        + "[[stages]]\nstart = 0\nconcentration = 0\n"
+        + "[[stages]]\nstart = 1.0\nconcentration = 0.2\nramp = true\n"
+    )
+    case = load_case(path)
+    times, _, concs = port_series(case, case.ports[0])
+    assert all(b > a for a, b in itertools.pairwise(times))
+    assert dict(zip(times, concs, strict=True))[2.0] == pytest.approx(0.2)
+    # 0 to 0.2 over 1-2 s: mean 0.1 for 1 s
+    assert injected_volume(case, case.ports[0], 2.0) == pytest.approx(6e-5 * 0.1, rel=1e-9)
 
 
 @pytest.fixture(scope="module")

@@ -168,38 +168,31 @@ def port_series(case: Case, port: Port) -> tuple[list[float], list[float], list[
     if not case.stages:
         return None
     end = case.value("endTime")
-    times: list[float] = [0.0]
-    flows: list[float] = [q0]
-    concs: list[float] = [c0]
+    points = [(0.0, q0, c0)]
     q, c = q0, c0
-    for stage in case.stages:
+    last = len(case.stages) - 1
+    for k, stage in enumerate(case.stages):
         own = stage.ports.get(port.name, {})
         new_q = own.get("flow", q0 * stage.rate if stage.rate is not None else q)
         new_c = own.get(
             "concentration", stage.concentration if stage.concentration is not None else c
         )
         if stage.ramp:
-            # from the values held at its start to its own at its end (the next start)
-            nxt = [s.start for s in case.stages if s.start > stage.start]
-            ramp_end = nxt[0] if nxt else end
-            times += [stage.start, ramp_end]
-            flows += [q, new_q]
-            concs += [c, new_c]
+            # from the values held at its start; it ends where the next stage's first
+            # point (or the end time) is
+            points.append((stage.start, q, c))
+            if k == last:
+                points.append((end, new_q, new_c))
         else:
             if stage.start > 0:
-                times.append(stage.start * (1 - STEP))
-                flows.append(q)
-                concs.append(c)
-            times.append(stage.start)
-            flows.append(new_q)
-            concs.append(new_c)
+                points.append((stage.start * (1 - STEP), q, c))
+            points.append((stage.start, new_q, new_c))
         q, c = new_q, new_c
-    times.append(max(end, times[-1]) * 2)  # held to the end (and past it)
-    flows.append(q)
-    concs.append(c)
-    # drop points at equal times (a first stage at 0 replaces the port's own values)
-    keep = [i for i in range(len(times)) if i + 1 == len(times) or times[i + 1] > times[i]]
-    return [times[i] for i in keep], [flows[i] for i in keep], [concs[i] for i in keep]
+    points.append((2 * max(end, points[-1][0]), q, c))  # held to the end (and past it)
+    # a stage at t = 0 replaces the port's own values there
+    kept = [p for i, p in enumerate(points) if i + 1 == len(points) or points[i + 1][0] > p[0]]
+    times, flows, concs = (list(v) for v in zip(*kept, strict=True))
+    return times, flows, concs
 
 
 def table_text(times: list[float], values: list[float]) -> str:
