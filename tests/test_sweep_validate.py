@@ -108,6 +108,11 @@ def test_validate_quick_passes_and_writes_its_report(tmp_path):
         assert g["gci_fine"] >= 0 and not math.isnan(g["gci_fine"])
     html = (tmp_path / "val" / "index.html").read_text()
     assert "Grid convergence" in html and "PASSED" in html
+    # the laboratory case: each method's injected proppant checked, the experiment reported
+    lab = [c for c in v["checks"] if c["section"] == "laboratory"]
+    assert sum(c["passed"] is True for c in lab) == 2
+    assert any(c["passed"] is None and c["name"].startswith("bank_area_norm") for c in lab)
+    assert "Laboratory experiment" in html
 
 
 def test_validate_exits_non_zero_when_a_check_misses(tmp_path, monkeypatch, capsys):
@@ -120,6 +125,7 @@ def test_validate_exits_non_zero_when_a_check_misses(tmp_path, monkeypatch, caps
     monkeypatch.setattr(validate, "run_checks", lambda mode, workdir: [missed])
     monkeypatch.setattr(validate, "grid_study", lambda *a, **k: [])
     monkeypatch.setattr(validate, "paper_rows", lambda *a, **k: [])
+    monkeypatch.setattr(validate, "laboratory_rows", lambda *a, **k: [])
     assert main(["validate", "--quick", "--quiet", "--out", str(tmp_path / "v")]) == 1
     out = capsys.readouterr().out
     assert "FAIL settling (mppic)" in out and "FAILED" in out

@@ -500,6 +500,7 @@ def write(v: Validation, out_dir: Path) -> Path:
         ("ensemble", "MP-PIC ensembles of the paper runs"),
         ("mppic-grid", "MP-PIC grid convergence: parcels refined with the cells, and fixed"),
         ("time-step", "Time-step convergence (both methods)"),
+        ("laboratory", "Laboratory experiment: the Chun et al. (2020) slot"),
     ):
         rows = [r for r in v.rows if r.section == section]
         secs.append(
