@@ -18,30 +18,35 @@ CONCENTRATIONS = [0.0, 0.01, 0.1, 0.2, 0.3, 0.45, 0.55, 0.56, 0.575, 0.59, 0.599
 VISCOSITIES = [1e-4, 1e-3, 3e-3, 1e-2, 3e-2, 1e-1, 1.0]
 
 
-def cxx_table(toolchain, tmp_path, slip=0.01):
+def run_closure_table(toolchain, tmp_path, extra_entries: str, *args: str) -> np.ndarray:
+    """proppantClosureTable on the paper's parameters (plus extra_entries): its rows."""
     params = tmp_path / "caseParameters"
     params.write_text(
         "FoamFile { version 2.0; format ascii; class dictionary; object caseParameters; }\n"
         "rhoFluid 1000; muFluid 0.001; rhoParticle 2500; dParticle 6e-4;\n"
-        "closePacking 0.6; gravity (0 -9.81 0);\n"
+        f"closePacking 0.6; gravity (0 -9.81 0); {extra_entries}\n"
     )
     out = toolchain.run(
-        [
-            str(toolchain.solver("proppantClosureTable")),
-            "-dict",
-            str(params),
-            "-concentrations",
-            "(" + " ".join(map(repr, CONCENTRATIONS)) + ")",
-            "-viscosities",
-            "(" + " ".join(map(repr, VISCOSITIES)) + ")",
-            "-slip",
-            repr(slip),
-        ],
+        [str(toolchain.solver("proppantClosureTable")), "-dict", str(params), *args],
         timeout=60,
     )
     assert out.returncode == 0, out.stderr
     rows = [line.split() for line in out.stdout.splitlines() if line and not line.startswith("#")]
     return np.array(rows, dtype=float)
+
+
+def cxx_table(toolchain, tmp_path, slip=0.01):
+    return run_closure_table(
+        toolchain,
+        tmp_path,
+        "",
+        "-concentrations",
+        "(" + " ".join(map(repr, CONCENTRATIONS)) + ")",
+        "-viscosities",
+        "(" + " ".join(map(repr, VISCOSITIES)) + ")",
+        "-slip",
+        repr(slip),
+    )
 
 
 def test_cxx_and_python_agree_within_1e10(toolchain, tmp_path):
@@ -160,26 +165,15 @@ GAP_REYNOLDS = [1.0, 100.0, 897.0, 900.0, 1000.0, 3000.0, 30000.0, 3e5]
 
 @pytest.mark.parametrize("law", ["laminar", "dean"])
 def test_wall_friction_cxx_and_python_agree(toolchain, tmp_path, law):
-    params = tmp_path / "caseParameters"
-    params.write_text(
-        "FoamFile { version 2.0; format ascii; class dictionary; object caseParameters; }\n"
-        "rhoFluid 1000; muFluid 0.001; rhoParticle 2500; dParticle 6e-4;\n"
-        f"closePacking 0.6; gravity (0 -9.81 0); wallFrictionLaw {law};\n"
+    rows = run_closure_table(
+        toolchain,
+        tmp_path,
+        f"wallFrictionLaw {law};",
+        "-gapReynolds",
+        "(" + " ".join(map(repr, GAP_REYNOLDS)) + ")",
     )
-    out = toolchain.run(
-        [
-            str(toolchain.solver("proppantClosureTable")),
-            "-dict",
-            str(params),
-            "-gapReynolds",
-            "(" + " ".join(map(repr, GAP_REYNOLDS)) + ")",
-        ],
-        timeout=60,
-    )
-    assert out.returncode == 0, out.stderr
-    rows = [line.split() for line in out.stdout.splitlines() if line and not line.startswith("#")]
     py = Closures(**PAPER, wall_friction_law=law)
-    for re, ratio in np.array(rows, dtype=float):
+    for re, ratio in rows:
         assert ratio == pytest.approx(py.friction_ratio(re), rel=1e-12)
 
 

@@ -143,11 +143,6 @@ def port_flow(case: Case, port: Port) -> float:
     return float(port.velocity or 0.0) * port_area(case, port)
 
 
-def port_speed(case: Case, port: Port) -> float:
-    """Mean slurry speed through an inlet's real area [m/s]."""
-    return port_flow(case, port) / port_area(case, port)
-
-
 def port_concentration(case: Case, port: Port) -> float:
     if port.concentration is None:
         return case.value("inletConcentration")

@@ -35,6 +35,8 @@ CAPTIONS = {
 }
 #: The laboratory figure's series: metric -> line style.
 LAB_SERIES = {"bank_length_norm": "-", "bank_area_norm": "--", "suspended_area_norm": ":"}
+#: ... and the marker of each measured series.
+LAB_MARKERS = {"bank_length_norm": "o", "bank_area_norm": "s", "suspended_area_norm": "^"}
 
 
 def target_times(last: float, paper: bool = False) -> list[float]:
@@ -188,56 +190,69 @@ def _band(ax: Any, df: Any, x: str, key: str, colour: Any) -> None:
         )
 
 
-def draw_fronts(res: Results, path: Path) -> Path | None:
-    """Top (solid) and bottom (dashed) slurry fronts against time, one colour per label."""
+def _time_series(
+    res: Results,
+    path: Path,
+    lines: dict[str, tuple[str, str]],
+    ylabel: str,
+    top: float,
+    extra: Any = None,
+) -> Path | None:
+    """Metrics against time, one colour per label, one style per metric (key -> (style,
+    legend name)), with an ensemble's 95 % bands; extra(ax) draws anything more."""
     series = [(lb, res.rows_for(res.metrics, lb)) for lb in res.labels]
-    series = [(lb, df) for lb, df in series if not df.empty]
+    series = [(lb, df) for lb, df in series if not df.empty and all(k in df for k in lines)]
     if not series:
         return None
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(7, 4), layout="constrained")
     for label, df in series:
         colour = _colour(res, label)
-        ax.plot(df["time"], df["top_front"], "-", color=colour, label=f"{label}, top")
-        ax.plot(df["time"], df["bottom_front"], "--", color=colour, label=f"{label}, bottom")
-        for key in ("top_front", "bottom_front"):
+        for key, (style, name) in lines.items():
+            ax.plot(df["time"], df[key], style, color=colour, label=f"{label}, {name}")
             _band(ax, df, "time", key, colour)
+    if extra is not None:
+        extra(ax)
     ax.set_xlabel("t [s]")
-    ax.set_ylabel("front position x [m]")
-    ax.set_ylim(0, float(res.grid.get("length", ax.get_ylim()[1])) * 1.02)
+    ax.set_ylabel(ylabel)
+    ax.set_ylim(0, top)
     ax.set_xlim(left=0)
     ax.grid(alpha=0.3)
-    ax.legend()
+    ax.legend(fontsize="small" if len(lines) > 2 else None)
     return save(plt, fig, path)
+
+
+def draw_fronts(res: Results, path: Path) -> Path | None:
+    """Top (solid) and bottom (dashed) slurry fronts against time, one colour per label."""
+    return _time_series(
+        res,
+        path,
+        {"top_front": ("-", "top"), "bottom_front": ("--", "bottom")},
+        "front position x [m]",
+        float(res.grid.get("length", 1.0)) * 1.02,
+    )
 
 
 def draw_laboratory(res: Results, path: Path) -> Path | None:
-    """The normalised bank length, bank area and suspended area against time."""
-    series = [(lb, res.rows_for(res.metrics, lb)) for lb in res.labels]
-    series = [(lb, df) for lb, df in series if not df.empty and "bank_length_norm" in df]
-    if not series:
-        return None
-    plt = pyplot()
-    fig, ax = plt.subplots(figsize=(7, 4), layout="constrained")
-    for label, df in series:
-        colour = _colour(res, label)
-        for key, style in LAB_SERIES.items():
-            ax.plot(df["time"], df[key], style, color=colour, label=f"{label}, {key}")
-            _band(ax, df, "time", key, colour)
+    """The normalised bank length, bank area and suspended area against time, and a
+    laboratory experiment's measurements where the case names one."""
     rows = (res.summary.get("experiment") or {}).get("rows") or []
-    markers = {"bank_length_norm": "o", "bank_area_norm": "s", "suspended_area_norm": "^"}
-    for key, marker in markers.items():
-        points = [(r["time"], r["measured"]) for r in rows if r["metric"] == key]
-        if points:
-            t, v = zip(*points, strict=True)
-            ax.plot(t, v, marker, color="black", fillstyle="none", label=f"measured, {key}")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("fraction of the slot's length or area")
-    ax.set_ylim(0, 1.02)
-    ax.set_xlim(left=0)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize="small")
-    return save(plt, fig, path)
+
+    def measured(ax: Any) -> None:
+        for key, marker in LAB_MARKERS.items():
+            points = [(r["time"], r["measured"]) for r in rows if r["metric"] == key]
+            if points:
+                t, v = zip(*points, strict=True)
+                ax.plot(t, v, marker, color="black", fillstyle="none", label=f"measured, {key}")
+
+    return _time_series(
+        res,
+        path,
+        {key: (style, key) for key, style in LAB_SERIES.items()},
+        "fraction of the slot's length or area",
+        1.02,
+        measured,
+    )
 
 
 def draw_bank_profile(res: Results, path: Path) -> Path | None:
