@@ -145,6 +145,19 @@ def _add_verify(p: argparse.ArgumentParser) -> None:
         "the inlet speed; default: the paper's 0.2 m/s)",
     )
     p.add_argument(
+        "--aperture-profile",
+        choices=("uniform", "linear"),
+        help="hele-shaw check: uniform slot (default) or one tapering linearly along the "
+        "flow from the aperture to --aperture-end",
+    )
+    p.add_argument(
+        "--aperture-end",
+        type=_positive,
+        metavar="W",
+        help="hele-shaw check: the tapering slot's aperture at the outlet [m] (default half "
+        "the inlet's)",
+    )
+    p.add_argument(
         "--scheme",
         choices=("WENO5", "vanLeer", "upwind"),
         help="advection check: the div(phiS,C) scheme (default WENO5)",
@@ -507,6 +520,8 @@ def _verify_options(args: argparse.Namespace) -> dict[str, float | str]:
         "scheme": ("advection",),
         "friction": ("hele-shaw",),
         "gap_reynolds": ("hele-shaw",),
+        "aperture_profile": ("hele-shaw",),
+        "aperture_end": ("hele-shaw",),
     }
     for flag, checks in takes.items():
         value = getattr(args, flag)
@@ -533,6 +548,17 @@ def _verify_options(args: argparse.Namespace) -> dict[str, float | str]:
                 f"--gap-reynolds {options['gap_reynolds']:g} needs an inlet speed of "
                 f"{speed:.3g} m/s at muFluid {mu_value:g} Pa s, above inletVelocity's "
                 f"range {speed_spec.describe_range()}: at most {most:.3g}"
+            )
+    if "aperture_end" in options:
+        if options.get("aperture_profile") != "linear":
+            raise UsageError("--aperture-end needs --aperture-profile linear")
+        w_spec = PARAMETERS["apertureEnd"]
+        w_end = float(options["aperture_end"])
+        grain = base.value("dParticle")
+        if not (max(float(w_spec.low), grain) < w_end <= float(w_spec.high)):  # type: ignore[arg-type]
+            raise HarnessError(
+                f"--aperture-end {w_end:g} m must be above the grain diameter dParticle = "
+                f"{grain:g} m and within apertureEnd's range {w_spec.describe_range()}"
             )
     mu = PARAMETERS["muFluid"]
     if "viscosity" in options and not mu.low <= float(options["viscosity"]) <= mu.high:  # type: ignore[operator]

@@ -20,6 +20,7 @@ from typing import Any
 from ..closures import Closures
 from ..errors import HarnessError, UsageError
 from ..experiments import EXPERIMENTS
+from .aperture import ApertureTable, check_aperture, load_aperture_csv
 from .methods import KEYS, METHODS
 from .parameters import PARAMETERS, defaults, problems
 from .ports import Port, check_ports, parse_port, port_area
@@ -60,6 +61,8 @@ class Case:
     ports: list[Port] = field(default_factory=list)
     #: the injection schedule (harness/case/schedule.py); empty: constant injection
     stages: list[Stage] = field(default_factory=list)
+    #: the aperture grid of apertureProfile table (harness/case/aperture.py)
+    aperture_table: ApertureTable | None = None
     #: laboratory measurements the report shows beside the results (harness/experiments.py)
     experiment: str = ""
     #: method key -> name -> value for that method only (a case file's [concentration] and
@@ -180,6 +183,7 @@ class Case:
         self._check_regions()
         check_ports(self)
         check_stages(self)
+        check_aperture(self, methods)
         self._check_size()
         self._check_time_step()
         return self
@@ -263,7 +267,7 @@ def machine_memory() -> int | None:
 
 
 #: Parameters both methods must share: the slot they are compared over.
-SHARED = ("length", "height", "aperture")
+SHARED = ("length", "height", "aperture", "apertureProfile", "apertureAxis", "apertureEnd")
 
 
 def coerce(name: str, value: Any) -> Any:
@@ -304,6 +308,7 @@ CASE_FILE_KEYS = (
     "ports",
     "stages",
     "experiment",
+    "aperture_table",
     *KEYS,  # [concentration], [mppic]: that method's parameter overrides
 )
 REGION_KEYS = ("x0", "y0", "x1", "y1", "C")
@@ -391,9 +396,21 @@ def load_case(path: str | Path) -> Case:
             f"{', '.join(sorted(EXPERIMENTS))}"
         )
     case.experiment = experiment
+    if "aperture_table" in data:
+        case.aperture_table = _load_aperture_table(data["aperture_table"], path)
     case.stages = [parse_stage(s, f"case file {path}: stage {k + 1}") for k, s in enumerate(stages)]
     _load_method_tables(case, data, path)
     return case
+
+
+def _load_aperture_table(value: Any, path: Path) -> ApertureTable:
+    """aperture_table = '<file>.csv', relative to the case file's folder."""
+    if not isinstance(value, str) or not value.strip():
+        raise HarnessError(
+            f"case file {path}: aperture_table = {value!r} must be the path of a CSV file "
+            "(columns x, y, aperture in m), relative to the case file"
+        )
+    return load_aperture_csv(path.parent / value)
 
 
 def _load_method_tables(case: Case, data: dict[str, Any], path: Path) -> None:

@@ -46,6 +46,9 @@ class Method:
     preprocessing: tuple[str, ...] = ()
     #: parcels (an OpenFOAM cloud): the initial suspension is rendered as parcel groups
     lagrangian: bool = False
+    #: its fluid momentum carries the convective acceleration (MP-PIC's Eq. 11); the
+    #: concentration method's Darcy-type flow has none
+    fluid_inertia: bool = False
 
 
 CONCENTRATION = Method(
@@ -96,6 +99,7 @@ MPPIC = Method(
     checks=("hele-shaw", "settling", "sedimentation", "mass"),
     pressure_field="p",
     kinematic_pressure=True,
+    fluid_inertia=True,
     lagrangian=True,
 )
 

@@ -158,6 +158,43 @@ PARAMETERS: dict[str, Spec] = _specs(
     Spec("length", 1.0, "m", "slot length along x", "geometry", 1e-3, 1e4),
     Spec("height", 0.25, "m", "slot height along y (gravity along -y)", "geometry", 1e-3, 1e3),
     Spec("aperture", 0.005, "m", "fracture width w (the mesh thickness)", "geometry", 1e-5, 0.1),
+    Spec(
+        "apertureProfile",
+        "uniform",
+        "",
+        "how the aperture varies over the slot: uniform, w = aperture everywhere (the "
+        "concentration method's 0/aperture may still hold any field); linear, from aperture "
+        "at 0 to apertureEnd at the far end of apertureAxis; table, bilinear in the grid of "
+        "constant/apertureTable (a case file's aperture_table CSV). The mesh thickness stays "
+        "aperture",
+        "geometry",
+        choices=("uniform", "linear", "table"),
+        solver_enum=True,
+        optional=True,
+        written_when_set=True,
+    ),
+    Spec(
+        "apertureAxis",
+        "x",
+        "",
+        "the direction of a linear aperture profile: x (along the slot) or y (up)",
+        "geometry",
+        choices=("x", "y"),
+        solver_enum=True,
+        optional=True,
+        written_when_set=True,
+    ),
+    Spec(
+        "apertureEnd",
+        0.005,
+        "m",
+        "a linear profile's aperture at x = length (apertureAxis x) or y = height (y)",
+        "geometry",
+        1e-5,
+        0.1,
+        optional=True,
+        written_when_set=True,
+    ),
     Spec("cellsX", 100, "", "cells along x", "geometry", 1, 100_000),
     Spec("cellsY", 25, "", "cells along y", "geometry", 1, 100_000),
     # fluid

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import shlex
 import shutil
 from pathlib import Path
@@ -20,6 +21,7 @@ import numpy as np
 from ..errors import HarnessError
 from ..folders import check_path
 from ..toolchain import Toolchain
+from .aperture import table_entries
 from .case import REPO_ROOT, Case
 from .methods import method as method_record
 from .parameters import GROUPS, PARAMETERS
@@ -35,6 +37,7 @@ _PER_GROUP = "kinematicCloudPositions.j2"
 _ONLY_IF = {
     "topoSetDict.j2": lambda case: bool(case.ports),
     "createPatchDict.j2": lambda case: bool(case.ports),
+    "apertureTable.j2": lambda case: case.aperture_table is not None,
 }
 
 
@@ -146,6 +149,15 @@ def parameter_groups(case: Case) -> list[dict]:
     ]
 
 
+def _table_source(case: Case) -> str:
+    """The aperture table's file name for a comment, only when it is plain text (a user's
+    file name never reaches a dictionary unchecked)."""
+    name = Path(case.aperture_table.source).name if case.aperture_table else ""
+    return (
+        name if re.fullmatch(r"[A-Za-z0-9._-]{1,100}", name) else "the case file's aperture_table"
+    )
+
+
 def _environment() -> jinja2.Environment:
     env = jinja2.Environment(
         loader=jinja2.FileSystemLoader(str(TEMPLATES)),
@@ -196,6 +208,8 @@ def render_case(case: Case, method: str, dest: Path, toolchain: Toolchain | None
         "initial_parcels": initial_parcels,
         "ports": template_ports(case) if case.ports else [],
         "wall_patches": wall_patches(case) if case.ports else (),
+        "aperture_table": table_entries(case.aperture_table) if case.aperture_table else {},
+        "aperture_table_source": _table_source(case),
     }
     context["initial_field_text"] = initial_field_text(case)
     dest.mkdir(parents=True, exist_ok=True)

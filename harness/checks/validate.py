@@ -106,6 +106,8 @@ def check_list(mode: str) -> list[tuple[str, str, dict[str, Any]]]:
     checks: list[tuple[str, str, dict[str, Any]]] = [
         ("hele-shaw", c, {"viscosity": 1e-3}),
         ("hele-shaw", m, {"viscosity": 1e-3}),
+        ("hele-shaw", c, {"aperture_profile": "linear"}),
+        ("hele-shaw", m, {"aperture_profile": "linear"}),
         ("rest", c, {}),
     ]
     for mu in (1e-2,) if quick else (1e-3, 1e-2, 1e-1):

@@ -47,6 +47,7 @@ Description
 #include "kynchSettlingFlux.H"
 #include "upwind.H"
 #include "boundedFluxLimiter.H"
+#include "slotAperture.H"
 
 int main(int argc, char *argv[])
 {

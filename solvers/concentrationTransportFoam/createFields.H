@@ -82,7 +82,9 @@ volVectorField Us
     mesh
 );
 
-// Aperture w: a field, so that a user can give a varying aperture.
+// Aperture w: caseParameters' apertureProfile (slotAperture); with the
+// uniform profile the field of 0/aperture, so that a user can give any field.
+const slotAperture& slot = slotAperture::New(mesh);
 volScalarField aperture
 (
     IOobject("aperture", runTime.timeName(), mesh,
@@ -93,20 +95,33 @@ volScalarField aperture
         "aperture", dimLength, readParameter(caseParameters, "aperture")
     )
 );
+if (!slot.uniform())
+{
+    aperture = slot.ratio()*dimensionedScalar("w", dimLength, slot.nominal());
+}
 
 // Aperture relative to the mesh thickness: turns mesh fluxes into w-weighted
 // depth-averaged fluxes.
 const volScalarField apertureRatio("apertureRatio", aperture/meshThickness);
 // Cell capacity [m3]: the particle volume per unit C, V w/thickness.
 const scalarField capacity(mesh.V().field()*apertureRatio.primitiveField());
+// At the faces: the profile itself where there is one (exact at a port or an
+// inlet face), else the interpolated field
 const surfaceScalarField apertureRatioF
 (
-    "apertureRatioF", fvc::interpolate(aperture)/meshThickness
+    "apertureRatioF",
+    slot.uniform()
+  ? fvc::interpolate(aperture)/meshThickness
+  : slot.ratioFace()*dimensionedScalar("w", dimLength, slot.nominal())
+   /meshThickness
 );
 // w^3/12 per mesh thickness: the mobility w^3/(12 mu) without the viscosity.
 const surfaceScalarField apertureMobility
 (
-    "apertureMobility", pow3(fvc::interpolate(aperture))/(12*meshThickness)
+    "apertureMobility",
+    slot.uniform()
+  ? pow3(fvc::interpolate(aperture))/(12*meshThickness)
+  : pow3(apertureRatioF*meshThickness)/(12*meshThickness)
 );
 
 // Settling direction through each face, weighted by the aperture ratio.

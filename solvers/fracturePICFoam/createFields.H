@@ -23,6 +23,25 @@ const fracturePICControls controls(caseParameters);
 
 slotFluid fluid(mesh, pimple, closures, controls);
 
+// The local aperture where it varies, written for ParaView and the harness
+const slotAperture& slot = slotAperture::New(mesh);
+autoPtr<volScalarField> apertureField;
+if (!slot.uniform())
+{
+    apertureField.reset
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                "aperture", runTime.timeName(), mesh,
+                IOobject::NO_READ, IOobject::AUTO_WRITE
+            ),
+            slot.ratio()*dimensionedScalar("w", dimLength, slot.nominal())
+        )
+    );
+}
+
 Info<< "Constructing kinematicCloud" << endl;
 basicKinematicMPPICCloud kinematicCloud
 (

@@ -52,6 +52,7 @@ Description
 #include "proppantBalanceFile.H"
 #include "fracturePICControls.H"
 #include "slotFluid.H"
+#include "slotAperture.H"
 #include "packingProjection.H"
 #include "particleFractionField.H"
 #include "EscapedMass.H"

@@ -6,6 +6,7 @@
 #include "slotFluid.H"
 #include "fracturePICControls.H"
 #include "proppantClosures.H"
+#include "slotAperture.H"
 #include "fvCFD.H"
 #include "constrainHbyA.H"
 #include "constrainPressure.H"
@@ -51,6 +52,7 @@ Foam::slotFluid::slotFluid
     pimple_(pimple),
     closures_(closures),
     controls_(controls),
+    slot_(slotAperture::New(mesh)),
     rhoFluid_("rhoFluid", dimDensity, closures.rhoFluid()),
     nuFluid_("nuFluid", dimViscosity, closures.muFluid()/closures.rhoFluid()),
     U_(startField("U", mesh), mesh),
@@ -85,7 +87,11 @@ Foam::slotFluid::slotFluid
         zeroGradientFvPatchScalarField::typeName
     ),
     alphaParticle_(outputField("alphaP", mesh), 1 - alphaFluid_),
-    alphaFluidFace_("alphaFluidFace", fvc::interpolate(alphaFluid_)),
+    fluidVolume_("fluidVolume", alphaFluid_*slot_.ratio()),
+    alphaFluidFace_
+    (
+        "alphaFluidFace", fvc::interpolate(alphaFluid_)*slot_.ratioFace()
+    ),
     alphaPhi_("alphaPhi", alphaFluidFace_*phi_),
     Kwall_
     (
@@ -112,6 +118,12 @@ Foam::slotFluid::slotFluid
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+const Foam::volScalarField& Foam::slotFluid::fluidVolume() const
+{
+    return slot_.uniform() ? alphaFluid_ : fluidVolume_;
+}
+
+
 void Foam::slotFluid::solvePressure
 (
     const volVectorField& HbyA,
@@ -123,12 +135,13 @@ void Foam::slotFluid::solvePressure
     // each cell would change with phiHbyA alone, plus what leaks off.
     const volScalarField fluidVolumeRate
     (
-        fvc::ddt(alphaFluid_) + fvc::div(alphaFluidFace_*phiHbyA)
-      + controls_.leakOffRate()
+        fvc::ddt(fluidVolume()) + fvc::div(alphaFluidFace_*phiHbyA)
+      + controls_.leakOffRate()*slot_.ratio()
     );
     fvScalarMatrix pEqn
     (
-        fvm::laplacian(alphaFluidFace_*rAUf_(), p_) == fluidVolumeRate
+        fvm::laplacian(alphaFluidFace_*rAUf_()*slot_.ratioFace(), p_)
+     == fluidVolumeRate
     );
     pEqn.setReference(pRefCell_, pRefValue_);
     pEqn.solve(mesh_.solver(p_.select(pimple_.finalInnerIter())));
@@ -158,9 +171,10 @@ void Foam::slotFluid::setPhaseFraction(const volScalarField& particleFraction)
     alphaParticle_ = min(particleFraction, 1 - controls_.minFluidFraction());
     alphaFluid_ = 1 - alphaParticle_;
     alphaFluid_.correctBoundaryConditions();
+    fluidVolume_ = alphaFluid_*slot_.ratio();
 
-    // What Eq. 10's div(alpha_f u_f) and Eq. 11's convection carry
-    alphaFluidFace_ = fvc::interpolate(alphaFluid_);
+    // What Eq. 10's div(alpha_f r u_f) and Eq. 11's convection carry
+    alphaFluidFace_ = fvc::interpolate(alphaFluid_)*slot_.ratioFace();
     alphaPhi_ = alphaFluidFace_*phi_;
 }
 
@@ -198,7 +212,7 @@ void Foam::slotFluid::updatePhaseFraction
     if (controls_.wallFriction())
     {
         const volScalarField mu(closures_.viscosity(alphaParticle_));
-        const dimensionedScalar& w = controls_.aperture();
+        const volScalarField w(slot_.ratio()*controls_.aperture());
         Kwall_ = mu/(rhoFluid_*sqr(w))*12;
         if (closures_.flowDependentFriction())
         {
@@ -223,7 +237,7 @@ void Foam::slotFluid::setParcelSource(tmp<fvVectorMatrix> SU)
 
 void Foam::slotFluid::predictMomentum()
 {
-    const volScalarField& alphaF = alphaFluid_;
+    const volScalarField& alphaF = fluidVolume();
 
     // Eq. 11, term by term. Inertia of the fluid in its volume fraction:
     // d(alpha_f u_f)/dt + div(alpha_f phi u_f) ...
@@ -266,7 +280,8 @@ void Foam::slotFluid::predictMomentum()
             UEqn
          == fvc::reconstruct
             (
-                parcelForceFlux_()/rAUf_() - fvc::snGrad(p_)*mesh_.magSf()
+                parcelForceFlux_()/rAUf_()
+              - slot_.ratioFace()*fvc::snGrad(p_)*mesh_.magSf()
             )
         );
     }
@@ -296,7 +311,8 @@ void Foam::slotFluid::correctPressure()
     phiHbyA += parcelForceFlux_();
 
     // Fixed-flux pressure patches take the gradient that carries phiHbyA
-    constrainPressure(p_, U_, phiHbyA, rAUf_());
+    const surfaceScalarField pressureCoeff(rAUf_()*slot_.ratioFace());
+    constrainPressure(p_, U_, phiHbyA, pressureCoeff);
 
     while (pimple_.correctNonOrthogonal())
     {

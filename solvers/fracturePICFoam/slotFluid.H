@@ -8,17 +8,21 @@ Class
 Description
     The fluid of the MP-PIC method in a fracture slot (Zeng & Li 2020,
     Eqs. 10-11), depth-averaged over the aperture w on a one-cell-thick mesh
-    (w constant, so it drops out of both equations):
+    of thickness aperture; with a varying aperture (slotAperture) every
+    fluid volume and flux is weighted by r = w/aperture (r = 1 and the paper's
+    equations for the uniform profile):
 
-        continuity (10)   d(alpha_f)/dt + div(alpha_f u_f) = -leakOffRate
-        momentum (11)     d(alpha_f u_f)/dt + div(alpha_f u_f u_f)
-                            = -grad(p) + div(alpha_f nu tau(u_f))
-                              - alpha_f Kwall u_f + f_p/rho_f
+        continuity (10)   d(alpha_f r)/dt + div(alpha_f r u_f) = -r leakOffRate
+        momentum (11)     d(alpha_f r u_f)/dt + div(alpha_f r u_f u_f)
+                            = -r grad(p) + div(alpha_f r nu tau(u_f))
+                              - alpha_f r Kwall u_f + f_p/rho_f
 
+    (f_p per mesh volume: the parcels of a cell act on the cell's fluid),
     with p the kinematic net pressure (the fluid's hydrostatic part removed,
     as the paper's Eq. 12 does: the fluid feels no gravity, the parcels feel
     it with their buoyancy), Kwall = 12 mu(alpha_p)/(rho_f w^2) the
-    depth-averaged Poiseuille friction of the two fracture faces with the
+    depth-averaged Poiseuille friction of the two fracture faces (the local
+    w) with the
     Barree-Conway viscosity of the local particle fraction, and f_p the
     momentum the parcels exchange with the fluid (its implicit part stays in
     the matrix, its explicit part enters the pressure equation as a flux).
@@ -53,6 +57,7 @@ namespace Foam
 
 class proppantClosures;
 class fracturePICControls;
+class slotAperture;
 
 class slotFluid
 {
@@ -62,6 +67,7 @@ class slotFluid
         pimpleControl& pimple_;
         const proppantClosures& closures_;
         const fracturePICControls& controls_;
+        const slotAperture& slot_;
 
     // Fluid constants
 
@@ -100,7 +106,10 @@ class slotFluid
         //- alpha_p as the fluid equations see it (capped), written
         volScalarField alphaParticle_;
 
-        //- alpha_f on the faces, and alpha_f phi ("alphaPhi": fvSchemes
+        //- alpha_f r where the aperture varies (fluidVolume() gives it)
+        volScalarField fluidVolume_;
+
+        //- alpha_f r on the faces, and alpha_f r phi ("alphaPhi": fvSchemes
         //  names the convection term by it)
         surfaceScalarField alphaFluidFace_;
         surfaceScalarField alphaPhi_;
@@ -134,6 +143,11 @@ class slotFluid
 
 
     // Private Member Functions
+
+        //- The fluid volume per mesh volume, alpha_f r: alpha_f itself for
+        //  the uniform aperture (the term names in fvSchemes stay the
+        //  paper's)
+        const volScalarField& fluidVolume() const;
 
         //- The pressure equation of Eq. 10 for the predicted flux phiHbyA:
         //  solved, then the conservative flux and cell velocity from it

@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "particleFractionField.H"
+#include "slotAperture.H"
 // AveragingMethod.H needs these first.
 #include "FieldField.H"
 #include "pointFields.H"
@@ -52,14 +53,16 @@ void Foam::particleFractionField<CloudType>::update()
 {
     typedef typename CloudType::parcelType parcelType;
     const fvMesh& mesh = cloud_.mesh();
-    const scalarField& V = mesh.V();
+    // A cell holds its gap volume V w/aperture (V for the uniform aperture)
+    const slotAperture& slot = slotAperture::New(mesh);
+    const scalarField& V = slot.gapVolume();
 
     // The parcel volume of each cell: theta's numerator
     scalarField parcelVolume(mesh.nCells(), Zero);
 
     if (theta_)
     {
-        fraction_ = cloud_.theta();
+        fraction_ = cloud_.theta()/slot.ratio();
         for (const parcelType& p : cloud_)
         {
             parcelVolume[p.cell()] += p.nParticle()*p.volume();
@@ -89,7 +92,7 @@ void Foam::particleFractionField<CloudType>::update()
             average->add(p.coordinates(), p.currentTetIndices(), v);
         }
         average->average();
-        fraction_.primitiveFieldRef() = average->primitiveField();
+        fraction_.primitiveFieldRef() = average->primitiveField()/slot.ratio().primitiveField();
         fraction_.correctBoundaryConditions();
         thetaMax_ = gMax(parcelVolume/V);
     }

@@ -25,6 +25,7 @@ Description
 #ifndef injectionRateCheck_H
 #define injectionRateCheck_H
 
+#include "slotAperture.H"
 #include "PortInjection.H"
 #include "volFields.H"
 #include "mathematicalConstants.H"
@@ -62,8 +63,12 @@ void checkInjectionRates
         {
             continue;  // the injection model itself reports the missing patch
         }
-        const scalar flow =
-            -gSum(U.boundaryField()[patchi] & mesh.Sf().boundaryField()[patchi]);
+        // The gap's flow: the mesh flux times w/aperture (slotAperture)
+        const scalar flow = -gSum
+        (
+            (U.boundaryField()[patchi] & mesh.Sf().boundaryField()[patchi])
+           *slotAperture::New(mesh).ratioFace().boundaryField()[patchi]
+        );
 
         scalar rate = 0, concentration = 0;
         const PortInjection<kinematicType>* port =

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "packingProjection.H"
+#include "slotAperture.H"
 #include "PstreamReduceOps.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -54,7 +55,7 @@ Foam::label Foam::packingProjection<CloudType>::receivingFace
 {
     const labelUList& own = mesh.owner();
     const labelUList& nei = mesh.neighbour();
-    const scalarField& V = mesh.V();
+    const scalarField& V = slotAperture::New(mesh).gapVolume();
 
     // The score ranks the faces: with room up 11, sides 10, down 9 (ties:
     // most room); without room up 1, sides 0, down -1 (ties: least full).
@@ -143,7 +144,7 @@ Foam::label Foam::packingProjection<CloudType>::apply(CloudType& cloud) const
         return 0;
     }
     const fvMesh& mesh = cloud.mesh();
-    const scalarField& V = mesh.V();
+    const scalarField& V = slotAperture::New(mesh).gapVolume();
 
     // Particle volume of each cell
     scalarField volP(mesh.nCells(), Zero);

@@ -4,6 +4,14 @@
 \*---------------------------------------------------------------------------*/
 
 #include "WallDampingForce.H"
+#include "slotAperture.H"
+
+template<class CloudType>
+Foam::scalar Foam::WallDampingForce<CloudType>::wallDragExcess(const scalar r)
+{
+    return
+        1/(1 - 1.004*r + 0.418*pow3(r) + 0.21*pow4(r) - 0.169*pow5(r)) - 1;
+}
 
 template<class CloudType>
 Foam::WallDampingForce<CloudType>::WallDampingForce
@@ -51,7 +59,15 @@ Foam::forceSuSp Foam::WallDampingForce<CloudType>::calcNonCoupled
     forceSuSp value(Zero);
     if (rate_ > 0 && dt > 0)
     {
-        value.Su() = -mass*p.U()*(1 - exp(-dt*rate_))/dt;
+        scalar rate = rate_;
+        const slotAperture& slot = slotAperture::New(this->mesh());
+        if (!slot.uniform())
+        {
+            const scalar d = p.d();
+            const scalar w = slot.nominal()*slot.ratio()[p.cell()];
+            rate *= wallDragExcess(d/w)/wallDragExcess(d/slot.nominal());
+        }
+        value.Su() = -mass*p.U()*(1 - exp(-dt*rate))/dt;
     }
     return value;
 }

@@ -26,7 +26,9 @@ Description
         1/tauW = (f(r) - 1) 18 mu / (rho_p d^2).
     For the paper's sand (d/w = 0.12) f = 1.137: tauW = 0.37 s at 1 cP and
     3.7 ms at 100 cP. wallDampingScale in caseParameters multiplies 1/tauW
-    (0 switches the damping off).
+    (0 switches the damping off). dampingRate is the rate at the nominal
+    aperture; where the aperture varies (slotAperture) each parcel's rate
+    is scaled by (f(d/w) - 1)/(f(d/aperture) - 1) of its cell's w.
 
 Usage (kinematicCloudProperties, subModels.particleForces)
     wallDamping { dampingRate 2.7; }   // 1/tauW [1/s]
@@ -48,6 +50,9 @@ class WallDampingForce
 {
     //- Damping rate 1/tauW [1/s]; 0 switches it off
     const scalar rate_;
+
+    //- f(r) - 1 of Faxen's two-wall factor, r = d/w
+    static scalar wallDragExcess(const scalar r);
 
 public:
 
