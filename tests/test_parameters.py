@@ -92,7 +92,12 @@ def test_every_entry_is_documented_in_the_dictionary(tmp_path):
     case = paper_case(1000)
     for spec in PARAMETERS.values():  # entries written only when set: set them
         if spec.written_when_set:
-            case.set(spec.name, spec.choices[-1] if spec.choices else spec.low)
+            other = (
+                next(c for c in spec.choices if c != spec.default)
+                if spec.choices
+                else (spec.default + spec.high) / 2  # in range, not the default
+            )
+            case.set(spec.name, other)
     case_dir = render_case(case, "concentration", tmp_path / "c")
     text = (case_dir / "constant" / "caseParameters").read_text()
     lines = text.splitlines()

@@ -4,7 +4,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "WallDampingForce.H"
-#include "slotAperture.H"
 
 template<class CloudType>
 Foam::scalar Foam::WallDampingForce<CloudType>::wallDragExcess(const scalar r)
@@ -22,7 +21,8 @@ Foam::WallDampingForce<CloudType>::WallDampingForce
 )
 :
     ParticleForce<CloudType>(owner, mesh, dict, typeName, true),
-    rate_(this->coeffs().template get<scalar>("dampingRate"))
+    rate_(this->coeffs().template get<scalar>("dampingRate")),
+    slot_(slotAperture::New(mesh))
 {
     if (rate_ < 0)
     {
@@ -41,7 +41,8 @@ Foam::WallDampingForce<CloudType>::WallDampingForce
 )
 :
     ParticleForce<CloudType>(df),
-    rate_(df.rate_)
+    rate_(df.rate_),
+    slot_(df.slot_)
 {}
 
 
@@ -60,12 +61,11 @@ Foam::forceSuSp Foam::WallDampingForce<CloudType>::calcNonCoupled
     if (rate_ > 0 && dt > 0)
     {
         scalar rate = rate_;
-        const slotAperture& slot = slotAperture::New(this->mesh());
-        if (!slot.uniform())
+        if (!slot_.uniform())
         {
             const scalar d = p.d();
-            const scalar w = slot.nominal()*slot.ratio()[p.cell()];
-            rate *= wallDragExcess(d/w)/wallDragExcess(d/slot.nominal());
+            const scalar w = slot_.nominal()*slot_.ratio()[p.cell()];
+            rate *= wallDragExcess(d/w)/wallDragExcess(d/slot_.nominal());
         }
         value.Su() = -mass*p.U()*(1 - exp(-dt*rate))/dt;
     }

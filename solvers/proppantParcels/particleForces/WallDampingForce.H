@@ -39,6 +39,7 @@ Usage (kinematicCloudProperties, subModels.particleForces)
 #define WallDampingForce_H
 
 #include "ParticleForce.H"
+#include "slotAperture.H"
 
 namespace Foam
 {
@@ -50,6 +51,9 @@ class WallDampingForce
 {
     //- Damping rate 1/tauW [1/s]; 0 switches it off
     const scalar rate_;
+
+    //- The slot's aperture (a mesh-level cache)
+    const slotAperture& slot_;
 
     //- f(r) - 1 of Faxen's two-wall factor, r = d/w
     static scalar wallDragExcess(const scalar r);
