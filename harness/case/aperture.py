@@ -12,15 +12,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import Any, Protocol
 
 import numpy as np
 import pandas as pd
 
 from ..errors import HarnessError
-
-if TYPE_CHECKING:
-    from .case import Case
 
 #: The columns of an aperture CSV: one row per grid point, in metres.
 CSV_COLUMNS = ("x", "y", "aperture")
@@ -54,6 +51,17 @@ class ApertureTable:
             + (1 - fx) * fy * w[j + 1, i]
             + fx * fy * w[j + 1, i + 1]
         )
+
+
+class Case(Protocol):
+    """What the aperture rules read of a harness.case.case.Case (no import: a cycle)."""
+
+    parameters: dict[str, Any]
+    aperture_table: ApertureTable | None
+    ports: list[Any]
+    regions: list[Any]
+    closed: bool
+    periodic: bool
 
 
 def load_aperture_csv(path: Path) -> ApertureTable:
