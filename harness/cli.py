@@ -58,6 +58,22 @@ _seeds = _number_flag(
 )
 
 
+def _add_np(p: argparse.ArgumentParser) -> None:
+    from .case.parameters import PARAMETERS
+
+    spec = PARAMETERS["numberOfSubdomains"]
+    low, high = int(spec.low or 1), int(spec.high or 1)
+    p.add_argument(
+        "--np",
+        type=_number_flag(int, lambda v: low <= v <= high, f"a whole number from {low} to {high}"),
+        metavar="N",
+        help="run every solver on N MPI ranks (numberOfSubdomains; Allrun decomposes, runs "
+        "mpirun -np N and reconstructs); a case narrower than N columns gets one rank per "
+        "column. Rule: N = cores / cases running at once, and at least ~2,000 cells or "
+        "~5,000 parcels per rank",
+    )
+
+
 def _add_run(p: argparse.ArgumentParser, runs: bool = True) -> None:
     """The flags of `run`; `render` takes those that shape the case (runs=False)."""
     src = p.add_mutually_exclusive_group()
@@ -103,6 +119,7 @@ def _add_run(p: argparse.ArgumentParser, runs: bool = True) -> None:
         "confidence interval",
     )
     p.add_argument("--force", action="store_true", help="replace an existing run folder")
+    _add_np(p)
     if runs:
         p.add_argument("--quiet", action="store_true", help="no progress display")
         p.add_argument(
@@ -166,6 +183,7 @@ def _add_verify(p: argparse.ArgumentParser) -> None:
         "--out", type=Path, metavar="DIR", help="work folder (default under reports/verify/)"
     )
     p.add_argument("--force", action="store_true", help="replace an existing work folder")
+    _add_np(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
@@ -223,6 +241,7 @@ def _add_validate(p: argparse.ArgumentParser) -> None:
         "method difference get 95 %% confidence intervals",
     )
     p.add_argument("--force", action="store_true", help="replace an existing output folder")
+    _add_np(p)
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.add_argument("--watchdog", type=_positive, default=300.0, metavar="S")
 
@@ -270,6 +289,7 @@ def _add_sweep(p: argparse.ArgumentParser) -> None:
         "difference's 95 %% confidence interval joins the crossover's uncertainty",
     )
     p.add_argument("--force", action="store_true", help="replace an existing output folder")
+    _add_np(p)
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.add_argument("--watchdog", type=_positive, default=300.0, metavar="S")
 
@@ -354,6 +374,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
                 ("--out", args.out),
                 ("--force", args.force),
                 ("--seeds", args.seeds != 1),
+                ("--np", args.np),
             )
             if value
         ]
@@ -647,7 +668,10 @@ def main(argv: list[str] | None = None) -> int:
             from . import doctor
 
             return doctor.main()
-        return COMMANDS[args.command](args)
+        from .case.render import ranks
+
+        with ranks(getattr(args, "np", None)):
+            return COMMANDS[args.command](args)
     except HarnessError as exc:
         print(f"harness: error: {exc}", file=sys.stderr)
         return exc.exit_code

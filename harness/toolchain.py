@@ -22,7 +22,7 @@ FIX = "run `make setup` in the repository"
 
 #: The applications and library that solvers/Allwmake builds.
 OUR_APPS = ("proppantClosureTable", "concentrationTransportFoam", "fracturePICFoam")
-OUR_LIBS = ("libproppantModels.so", "libproppantParcels.so")
+OUR_LIBS = ("libproppantModels.so", "libproppantParcels.so", "libproppantDecompose.so")
 
 
 @dataclass(frozen=True)

@@ -1,6 +1,6 @@
 """WENO5 for the concentration equation (issue 6): stencil cache, order on smooth data,
 boundedness and sharpness on a square wave, the boundary fallback, the paper case with
-WENO5 as its default, and the refusal of decomposed runs. Small meshes only."""
+WENO5 as its default (decomposed runs: test_parallel.py). Small meshes only."""
 
 import re
 import shutil
@@ -161,29 +161,6 @@ def test_non_hexahedral_cells_are_refused_by_name(tmp_path, toolchain):
 
 
 @pytest.mark.skipif(shutil.which("mpirun") is None, reason="mpirun not installed")
-def test_decomposed_runs_are_refused(tmp_path, toolchain):
-    case = base_case("parallel")
-    for name, value in (("cellsX", 20), ("cellsY", 5), ("endTime", 0.02), ("writeInterval", 0.01)):
-        case.set(name, value)
-    case_dir = tmp_path / "parallel"
-    render_case(case, METHOD, case_dir)
-    (case_dir / "system" / "decomposeParDict").write_text(
-        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
-        "numberOfSubdomains 2;\nmethod simple;\n"
-        "coeffs { n (2 1 1); delta 0.001; }\nsimpleCoeffs { n (2 1 1); delta 0.001; }\n"
-    )
-    shutil.copytree(case_dir / "0.orig", case_dir / "0")
-    for args in (["blockMesh"], ["decomposePar", "-force"]):
-        out = toolchain.run(args, cwd=case_dir)
-        assert out.returncode == 0, out.stdout[-2000:]
-    out = toolchain.run(
-        ["mpirun", "-np", "2", "concentrationTransportFoam", "-parallel"], cwd=case_dir, timeout=120
-    )
-    text = out.stdout + out.stderr
-    assert out.returncode != 0
-    assert "WENO5 does not yet support decomposed runs" in text, text[-3000:]
-
-
 def test_cost_benchmark_reports_ratios_and_fronts():
     import json
     import subprocess

@@ -26,6 +26,8 @@ class Balance:
     error: str  # in_slot + left - injected - initial, the solver's own
     parcels: str | None = None
     max_fraction: str | None = None
+    #: the most parcels one MPI rank holds (its ratio to nParcels / ranks: the imbalance)
+    rank_parcels: str | None = None
 
 
 @dataclass(frozen=True)
@@ -49,6 +51,10 @@ class Method:
     #: its fluid momentum carries the convective acceleration (MP-PIC's Eq. 11); the
     #: concentration method's Darcy-type flow has none
     fluid_inertia: bool = False
+    #: strips across x per MPI rank in its decomposition (slotStrips, dealt out in turn):
+    #: 1 where the cost is the cells; several where moving parcels are (solvers/
+    #: proppantDecompose/slotStrips.H says why and what was measured)
+    strips_per_rank: int = 1
 
 
 CONCENTRATION = Method(
@@ -93,6 +99,7 @@ MPPIC = Method(
         error="balanceError",
         parcels="nParcels",
         max_fraction="maxParticleFraction",
+        rank_parcels="maxParcelsPerRank",
     ),
     # the cell averaging of parcels is first order
     formal_order=1.0,
@@ -101,6 +108,7 @@ MPPIC = Method(
     kinematic_pressure=True,
     fluid_inertia=True,
     lagrangian=True,
+    strips_per_rank=10,
 )
 
 #: key -> method, in the order reports show them.

@@ -496,6 +496,18 @@ PARAMETERS: dict[str, Spec] = _specs(
         written_when_set=True,
     ),
     Spec(
+        "numberOfSubdomains",
+        1,
+        "",
+        "MPI ranks the solver runs on: above 1, Allrun decomposes the case "
+        "(system/decomposeParDict), runs the solver with mpirun -parallel and reconstructs "
+        "the fields; results equal the serial run's (concentration: to round-off; MP-PIC: "
+        "statistically)",
+        "numerics",
+        1,
+        1024,
+    ),
+    Spec(
         "maxCourant",
         0.5,
         "",
@@ -608,6 +620,12 @@ RELATIONS: tuple[Relation | Requires, ...] = (
     Relation("inletConcentration", "<", "closePacking"),
     Relation("initialConcentration", "<", "closePacking"),
     Relation("packingCutoffWidth", "<", "closePacking"),
+    Relation(
+        "numberOfSubdomains",
+        "<=",
+        "cellsX",
+        why="the slot is split into strips across x, at least one column of cells each",
+    ),
     Relation("endTime", ">=", "deltaT"),
     Relation("writeInterval", ">=", "deltaT"),
     Relation("writeInterval", "<=", "endTime", why="no field would be written before the end"),

@@ -12,6 +12,9 @@ import os
 import re
 import shlex
 import shutil
+from collections.abc import Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
 from pathlib import Path
 from typing import Any
 
@@ -184,10 +187,29 @@ def _sources(method: str) -> dict[Path, Path]:
     return files
 
 
+#: MPI ranks every case rendered in this context runs on (the command line's --np; None:
+#: each case's own numberOfSubdomains). Set with `ranks(n)`.
+RANKS: ContextVar[int | None] = ContextVar("RANKS", default=None)
+
+
+@contextmanager
+def ranks(n: int | None) -> Iterator[None]:
+    """Render every case inside on n MPI ranks (None: as the cases say). A case narrower
+    than n columns gets one rank per column (the strips are whole columns)."""
+    token = RANKS.set(n)
+    try:
+        yield
+    finally:
+        RANKS.reset(token)
+
+
 def render_case(case: Case, method: str, dest: Path, toolchain: Toolchain | None = None) -> Path:
     """Write the OpenFOAM case of `case` for `method` into dest (which must not exist)."""
     record = method_record(method)
     case = case.for_method(method)  # its [method] overrides: a case renders as it runs
+    requested = RANKS.get()
+    if requested is not None:
+        case.set("numberOfSubdomains", min(requested, int(case.parameters["cellsX"])))
     case.validate((method,))
     dest = check_path(Path(dest), "case folder")
     if dest.exists() and any(dest.iterdir()):

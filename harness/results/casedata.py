@@ -59,6 +59,25 @@ class CaseData:
             return None
         return int(self.balance[column].iloc[-1])
 
+    @property
+    def ranks(self) -> int:
+        """The MPI ranks the solver ran on."""
+        return int(self.params.get("numberOfSubdomains", 1))
+
+    @property
+    def parcel_imbalance(self) -> dict[str, float] | None:
+        """The busiest rank's parcels over the mean per rank, averaged over the steps with
+        parcels and at its worst (1: balanced); None for a serial or parcel-free run."""
+        column, total = self.method.balance.rank_parcels, self.method.balance.parcels
+        b = self.balance
+        if self.ranks < 2 or column is None or total is None or b is None or column not in b:
+            return None
+        held = b[b[total] > 0]
+        if held.empty:
+            return None
+        ratio = held[column] * self.ranks / held[total]
+        return {"mean": float(ratio.mean()), "max": float(ratio.max())}
+
     def require_grid(self) -> Grid:
         if self.grid is None:
             raise HarnessError(f"{self.case_dir}: no grid read")

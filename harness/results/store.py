@@ -78,6 +78,8 @@ def _case_summary(c: Measured) -> dict[str, Any]:
         "log_tail": c.log_tail,
         "runtime_s": c.runtime_s,
         "parcels": c.parcels,
+        "ranks": getattr(c, "ranks", 1),
+        "parcel_imbalance": getattr(c, "parcel_imbalance", None),
     }
     if isinstance(c, Ensemble):
         entry["seeds"] = c.seeds

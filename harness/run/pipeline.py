@@ -30,7 +30,7 @@ from ..results.measure import Measured, final_row
 from ..results.store import write_results
 from ..toolchain import Toolchain
 from .progress import ProgressDisplay
-from .runner import Progress, RunResult, run_case
+from .runner import Progress, RunResult, case_ranks, run_case
 
 K = TypeVar("K", bound=Hashable)
 
@@ -48,6 +48,8 @@ class MethodSummary:
     results: list[RunResult]
     final: pd.Series | None = None
     parcels: int | None = None
+    ranks: int = 1
+    imbalance: dict[str, float] | None = None
 
     @property
     def ok(self) -> bool:
@@ -59,7 +61,8 @@ class MethodSummary:
         status = "ok" if self.ok else next(r.status for r in runs if not r.ok)
         where = runs[0].case_dir if len(runs) == 1 else runs[0].case_dir.parent
         seeds = f", {len(runs)} seeds" if len(runs) > 1 else ""
-        out = [f"{self.method.key}: {status} in {elapsed:.1f} s{seeds} ({where})"]
+        on = f" on {self.ranks} ranks" if self.ranks > 1 else ""
+        out = [f"{self.method.key}: {status} in {elapsed:.1f} s{on}{seeds} ({where})"]
         if self.ok and self.final is not None:
             f = self.final
 
@@ -75,6 +78,11 @@ class MethodSummary:
                 f"{show('bank_height_max', '.4f')} m, mean {show('bank_height_mean', '.4f')} m"
                 f"{parcels}"
             )
+            if self.imbalance:
+                out.append(
+                    f"  parcel load: busiest rank / mean {self.imbalance['mean']:.2f} over the "
+                    f"run (worst step {self.imbalance['max']:.2f})"
+                )
         for r in runs:
             if not r.ok:
                 out.append("  " + r.message)
@@ -103,9 +111,10 @@ class RunOutcome:
         return out
 
 
-def parallel_jobs(n: int) -> int:
-    """Solvers to run at once: one per core, at most n."""
-    return max(1, min(n, os.cpu_count() or 1))
+def parallel_jobs(n: int, ranks: int = 1) -> int:
+    """Solvers to run at once: one per core (a solver on several MPI ranks takes as many),
+    at most n."""
+    return max(1, min(n, (os.cpu_count() or 1) // max(ranks, 1)))
 
 
 def run_all(
@@ -117,7 +126,8 @@ def run_all(
     """Run each case's Allrun, as many at once as there are cores; never raises for a
     solver fault (each result says ok, failed or hung)."""
     cancel = threading.Event()
-    pool = ThreadPoolExecutor(max_workers=parallel_jobs(len(case_dirs)))
+    ranks = max((case_ranks(d, toolchain) for d in case_dirs.values()), default=1)
+    pool = ThreadPoolExecutor(max_workers=parallel_jobs(len(case_dirs), ranks))
     futures = {
         k: pool.submit(
             run_case, d, watchdog=watchdog, on_progress=progress, toolchain=toolchain, cancel=cancel
@@ -180,6 +190,8 @@ def analyse(
         for key, data in zip(by_method, cases, strict=True):
             summaries[key].final = final_row(table, data.label) if data.ok else None
             summaries[key].parcels = data.parcels
+            summaries[key].ranks = getattr(data, "ranks", 1)
+            summaries[key].imbalance = getattr(data, "parcel_imbalance", None)
         return RunOutcome(Path(out_dir), list(summaries.values()), build_report(out_dir))
     except (HarnessError, OSError, ValueError, KeyError) as exc:
         return RunOutcome(

@@ -55,19 +55,36 @@ class RunResult:
         return self.status == "ok"
 
 
-def control_entry(case_dir: Path, entry: str, toolchain: Toolchain) -> str:
-    """An entry of system/controlDict with #include expanded, via foamDictionary."""
+def control_entry(
+    case_dir: Path, entry: str, toolchain: Toolchain, dictionary: str = "system/controlDict"
+) -> str:
+    """An entry of a case dictionary with #include expanded, via foamDictionary."""
     out = toolchain.run(
-        ["foamDictionary", "-entry", entry, "-value", "system/controlDict"],
+        ["foamDictionary", "-entry", entry, "-value", dictionary],
         cwd=case_dir,
         timeout=60,
     )
     if out.returncode != 0:
         raise HarnessError(
-            f"cannot read {entry} from {case_dir}/system/controlDict: "
+            f"cannot read {entry} from {case_dir}/{dictionary}: "
             f"{out.stderr.strip().splitlines()[-1:]}"
         )
     return out.stdout.strip()
+
+
+def case_ranks(case_dir: Path, toolchain: Toolchain) -> int:
+    """The MPI ranks a case's Allrun runs its solver on: numberOfSubdomains of
+    system/decomposeParDict (1 for a case without one)."""
+    if not (Path(case_dir) / "system" / "decomposeParDict").is_file():
+        return 1
+    text = control_entry(case_dir, "numberOfSubdomains", toolchain, "system/decomposeParDict")
+    try:
+        return max(1, int(text))
+    except ValueError:
+        raise HarnessError(
+            f"{case_dir}/system/decomposeParDict: numberOfSubdomains = {text!r} is not a "
+            "whole number"
+        ) from None
 
 
 def tail(path: Path, lines: int = 25) -> list[str]:

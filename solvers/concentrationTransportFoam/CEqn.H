@@ -58,10 +58,16 @@
             nLimitedFaces +=
                 limitFluxToBounds(phiC, phiLow, Ck, capacity, dt, CLower, CUpper);
         }
+        // The slot's own patches only: they come first and alike on every
+        // processor (processor patches differ per rank, and what crosses
+        // them stays in the slot).
         forAll(patchFlux, patchi)
         {
-            patchFlux[patchi] +=
-                weight*dt*gSum(phiC.boundaryField()[patchi]);
+            if (!isA<processorFvPatch>(mesh.boundary()[patchi]))
+            {
+                patchFlux[patchi] +=
+                    weight*dt*gSum(phiC.boundaryField()[patchi]);
+            }
         }
         scalarField R(mesh.nCells(), Zero);
         const labelUList& own = mesh.owner();

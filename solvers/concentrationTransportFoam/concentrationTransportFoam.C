@@ -48,6 +48,7 @@ Description
 #include "upwind.H"
 #include "boundedFluxLimiter.H"
 #include "slotAperture.H"
+#include "processorFvPatch.H"
 
 int main(int argc, char *argv[])
 {

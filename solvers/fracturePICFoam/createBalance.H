@@ -29,10 +29,12 @@ autoPtr<OFstream> balanceFile
         runTime,
         {
             "time", "massInSlot", "massInjected", "massEscaped",
-            "balanceError", "nParcels", "maxParticleFraction"
+            "balanceError", "nParcels", "maxParticleFraction",
+            "maxParcelsPerRank"
         },
         "Proppant mass [kg]; balanceError = massInSlot + massEscaped - "
         "massInjected; maxParticleFraction: largest cell value this step, "
-        "before the fluid-equation cap"
+        "before the fluid-equation cap; maxParcelsPerRank: the most parcels "
+        "one MPI rank holds (= nParcels in a serial run)"
     )
 );

@@ -106,6 +106,10 @@ Foam::slotAperture::slotAperture(const fvMesh& mesh)
         }
     }
 
+    // Coupled (cyclic, processor) patches hold the cell value beyond, as an
+    // internal face sees it
+    ratio_.correctBoundaryConditions();
+
     gapVolume_ *= ratio_.primitiveField();
     checkGrainFits(caseParametersOf(mesh));
     Info<< "Aperture: " << proppantParameters::apertureProfileNames()[profile_]

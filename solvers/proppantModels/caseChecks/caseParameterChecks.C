@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "caseParameterChecks.H"
+#include "processorFvPatch.H"
 #include "proppantClosures.H"
 #include "proppantParameterRegistry.H"
 #include "OStringStream.H"
@@ -353,10 +354,15 @@ void Foam::checkVolumeFraction
         }
     };
     check(C.primitiveField(), "cells");
+    // The slot's own patches (alike on every processor; a processor patch
+    // holds the neighbour's cell values, checked there)
     forAll(C.boundaryField(), patchi)
     {
         const fvPatchScalarField& Cp = C.boundaryField()[patchi];
-        check(Cp, "patch " + Cp.patch().name());
+        if (!isA<processorFvPatch>(Cp.patch()))
+        {
+            check(Cp, "patch " + Cp.patch().name());
+        }
     }
 }
 

@@ -95,7 +95,10 @@ Foam::WENO5::correction(const volScalarField& vf) const
     );
     surfaceScalarField& corr = tcorr.ref();
 
-    const scalarField& C = vf.primitiveField();
+    // The cell values, followed in a decomposed run by the halo the
+    // stencils reach across processor patches
+    const tmp<scalarField> tC = stencil.withHalo(vf.primitiveField());
+    const scalarField& C = tC();
     auto value = [&C](const label c) { return c >= 0 ? C[c] : 0.0; };
 
     // Face value from the side of the flux: P-2 P-1 P | N N+1 N+2 (s holds
@@ -132,8 +135,9 @@ Foam::WENO5::correction(const volScalarField& vf) const
             faceCorrection(phiI[facei], own[facei], nei[facei], sI[facei]);
     }
 
-    // Cyclic patches carry the stencil across the seam; other boundary
-    // faces keep the patch value (no correction).
+    // Cyclic and processor patches carry the stencil across the seam; other
+    // boundary faces keep the patch value (no correction). Both sides of a
+    // processor face compute the same face value from the same five cells.
     surfaceScalarField::Boundary& corrB = corr.boundaryFieldRef();
     forAll(corrB, patchi)
     {

@@ -1,12 +1,15 @@
 /*---------------------------------------------------------------------------*\
-    proppant-harness: upwind stencils of the WENO5 scheme, built once per mesh.
+    proppant-harness: upwind stencils of the WENO5 scheme, built once per mesh
+    (serial or decomposed; see WENO5Stencil.H).
     SPDX-License-Identifier: GPL-3.0-or-later
 \*---------------------------------------------------------------------------*/
 
 #include "WENO5Stencil.H"
 #include "cyclicPolyPatch.H"
 #include "processorPolyPatch.H"
+#include "syncTools.H"
 #include "cellModel.H"
+#include <functional>
 
 namespace Foam
 {
@@ -20,7 +23,8 @@ Foam::label Foam::WENO5Stencil::across
 (
     const label c,
     const label f,
-    label& fNext
+    label& fNext,
+    label& fProc
 ) const
 {
     const fvMesh& mesh = this->mesh_;
@@ -43,11 +47,8 @@ Foam::label Foam::WENO5Stencil::across
     const polyPatch& pp = bm[bm.whichPatch(g)];
     if (isA<processorPolyPatch>(pp))
     {
-        FatalErrorInFunction
-            << "WENO5 does not yet support decomposed runs: the stencil of "
-            << "cell " << c << " reaches processor patch " << pp.name()
-            << ". Run serial, or use a TVD scheme (e.g. vanLeer) in parallel"
-            << exit(FatalError);
+        fProc = g;
+        return -2;
     }
     if (isA<cyclicPolyPatch>(pp))
     {
@@ -59,9 +60,9 @@ Foam::label Foam::WENO5Stencil::across
     {
         FatalErrorInFunction
             << "WENO5: coupled patch " << pp.name() << " of type " << pp.type()
-            << " is not supported (only cyclic)" << exit(FatalError);
+            << " is not supported (only cyclic and processor)"
+            << exit(FatalError);
     }
-    fNext = -1;
     return -1;
 }
 
@@ -70,17 +71,84 @@ void Foam::WENO5Stencil::walk
 (
     const label c,
     const label f,
-    label& c1,
-    label& c2
+    const label n,
+    labelList& out
 ) const
 {
-    label f1 = -1;
-    c1 = across(c, f, f1);
-    c2 = -1;
-    if (c1 >= 0)
+    out.setSize(n);
+    out = -1;
+    label cell = c;
+    label face = f;
+    for (label k = 0; k < n; ++k)
     {
-        label f2 = -1;
-        c2 = across(c1, f1, f2);
+        label fNext = -1;
+        label fProc = -1;
+        const label next = across(cell, face, fNext, fProc);
+        if (next == -2)
+        {
+            // The rest of the walk is the other side's chain inward from
+            // the processor face.
+            const label b = fProc - this->mesh_.nInternalFaces();
+            for (label j = k; j < n; ++j)
+            {
+                out[j] = neighbourChain_[j - k][b];
+            }
+            return;
+        }
+        if (next < 0)
+        {
+            return;
+        }
+        out[k] = cells_.toGlobal(next);
+        cell = next;
+        face = fNext;
+    }
+}
+
+
+void Foam::WENO5Stencil::buildNeighbourChains()
+{
+    const fvMesh& mesh = this->mesh_;
+    const polyBoundaryMesh& bm = mesh.boundaryMesh();
+    const label nBoundary = mesh.nFaces() - mesh.nInternalFaces();
+    for (label k = 0; k < depth; ++k)
+    {
+        neighbourChain_[k].setSize(nBoundary);
+        neighbourChain_[k] = -1;
+    }
+
+    // Level k of this side's chain reads the other side's levels below k
+    // (a walk that crosses another processor face continues on its chain),
+    // so the levels are built and swapped in order.
+    labelList walked;
+    for (label k = 0; k < depth; ++k)
+    {
+        labelList own(nBoundary, -1);
+        forAll(bm, patchi)
+        {
+            const polyPatch& pp = bm[patchi];
+            if (!isA<processorPolyPatch>(pp))
+            {
+                continue;
+            }
+            const labelUList& faceCells = pp.faceCells();
+            forAll(pp, i)
+            {
+                const label facei = pp.start() + i;
+                if (k == 0)
+                {
+                    own[facei - mesh.nInternalFaces()] =
+                        cells_.toGlobal(faceCells[i]);
+                }
+                else
+                {
+                    walk(faceCells[i], facei, k, walked);
+                    own[facei - mesh.nInternalFaces()] = walked[k - 1];
+                }
+            }
+        }
+        syncTools::swapBoundaryFaceList(mesh, own);
+        neighbourChain_[k].transfer(own);
     }
 }
 
@@ -88,31 +156,13 @@ void Foam::WENO5Stencil::walk
 Foam::WENO5Stencil::WENO5Stencil(const fvMesh& mesh)
 :
     MeshObject<fvMesh, Foam::TopologicalMeshObject, WENO5Stencil>(mesh),
+    cells_(mesh.nCells()),
     internal_(mesh.nInternalFaces()),
     patches_(mesh.boundary().size()),
     patchNeighbourCells_(mesh.boundary().size()),
     nFull_(0),
     nFaces_(0)
 {
-    if (Pstream::parRun())
-    {
-        FatalErrorInFunction
-            << "WENO5 does not yet support decomposed runs (parallel run on "
-            << Pstream::nProcs() << " processors). Run serial, or use a TVD "
-            << "scheme (e.g. vanLeer) in parallel" << exit(FatalError);
-    }
-
-    const polyBoundaryMesh& bm = mesh.boundaryMesh();
-    forAll(bm, patchi)
-    {
-        if (isA<processorPolyPatch>(bm[patchi]))
-        {
-            FatalErrorInFunction
-                << "WENO5 does not yet support decomposed runs (processor "
-                << "patch " << bm[patchi].name() << ")" << exit(FatalError);
-        }
-    }
-
     // Hexahedral cells only: the stencil walks through opposite faces.
     const cellModel& hex = cellModel::ref(cellModel::HEX);
     const cellShapeList& shapes = mesh.cellShapes();
@@ -127,49 +177,143 @@ Foam::WENO5Stencil::WENO5Stencil(const fvMesh& mesh)
         }
     }
 
+    buildNeighbourChains();
+
+    // Every stencil cell as a global label, then compacted in one go.
     auto count = [&](const faceStencil& s)
     {
         ++nFaces_;
         if (s[0] >= 0 && s[1] >= 0 && s[2] >= 0 && s[3] >= 0) { ++nFull_; }
+    };
+    labelList back;
+    labelList ahead;
+    auto fill = [&]
+    (
+        faceStencil& s,
+        const label P, const label facePf,
+        const label N, const label faceNf
+    )
+    {
+        walk(P, facePf, 2, back);
+        s[1] = back[0];
+        s[0] = back[1];
+        walk(N, faceNf, 2, ahead);
+        s[2] = ahead[0];
+        s[3] = ahead[1];
     };
 
     const labelUList& own = mesh.faceOwner();
     const labelUList& nei = mesh.faceNeighbour();
     forAll(internal_, facei)
     {
-        faceStencil& s = internal_[facei];
-        walk(own[facei], facei, s[1], s[0]);
-        walk(nei[facei], facei, s[2], s[3]);
-        count(s);
+        fill(internal_[facei], own[facei], facei, nei[facei], facei);
     }
 
+    const polyBoundaryMesh& bm = mesh.boundaryMesh();
     forAll(bm, patchi)
     {
-        if (!isA<cyclicPolyPatch>(bm[patchi]))
+        const polyPatch& pp = bm[patchi];
+        const bool processor = isA<processorPolyPatch>(pp);
+        if (!processor && !isA<cyclicPolyPatch>(pp))
         {
             continue;
         }
-        const cyclicPolyPatch& cp = refCast<const cyclicPolyPatch>(bm[patchi]);
-        const labelUList& faceCells = cp.faceCells();
+        const labelUList& faceCells = pp.faceCells();
         List<faceStencil>& stencils = patches_[patchi];
         labelList& nbrCells = patchNeighbourCells_[patchi];
-        stencils.setSize(cp.size());
-        nbrCells.setSize(cp.size());
-        forAll(cp, i)
+        stencils.setSize(pp.size());
+        nbrCells.setSize(pp.size());
+        forAll(pp, i)
         {
-            const label facei = cp.start() + i;
-            const label nbrFace = cp.transformGlobalFace(facei);
-            nbrCells[i] = own[nbrFace];
+            const label facei = pp.start() + i;
             faceStencil& s = stencils[i];
-            walk(faceCells[i], facei, s[1], s[0]);
-            walk(nbrCells[i], nbrFace, s[2], s[3]);
-            count(s);
+            if (processor)
+            {
+                // N, N+1, N+2: the other side's chain inward from the face
+                const label b = facei - mesh.nInternalFaces();
+                walk(faceCells[i], facei, 2, back);
+                s[1] = back[0];
+                s[0] = back[1];
+                nbrCells[i] = neighbourChain_[0][b];
+                s[2] = neighbourChain_[1][b];
+                s[3] = neighbourChain_[2][b];
+            }
+            else
+            {
+                const cyclicPolyPatch& cp = refCast<const cyclicPolyPatch>(pp);
+                const label nbrFace = cp.transformGlobalFace(facei);
+                const label N = own[nbrFace];
+                nbrCells[i] = cells_.toGlobal(N);
+                fill(s, faceCells[i], facei, N, nbrFace);
+            }
         }
     }
+
+    // Global labels -> compact: local cells keep their label, remote ones
+    // are numbered after them in the order mapDistribute chooses.
+    label nEntries = 4*internal_.size();
+    forAll(patches_, patchi)
+    {
+        nEntries += 5*patches_[patchi].size();
+    }
+    labelList entries(nEntries);
+    label n = 0;
+    auto each = [&](const std::function<void(label&)>& action)
+    {
+        n = 0;
+        forAll(internal_, facei)
+        {
+            for (label& c : internal_[facei]) { action(c); }
+        }
+        forAll(patches_, patchi)
+        {
+            forAll(patches_[patchi], i)
+            {
+                for (label& c : patches_[patchi][i]) { action(c); }
+                action(patchNeighbourCells_[patchi][i]);
+            }
+        }
+    };
+    each([&](label& c) { entries[n++] = c; });
+    if (Pstream::parRun())
+    {
+        List<Map<label>> compactMap;
+        halo_.reset(new mapDistribute(cells_, entries, compactMap));
+    }
+    each([&](label& c) { c = entries[n++]; });
+
+    forAll(internal_, facei) { count(internal_[facei]); }
+    forAll(patches_, patchi)
+    {
+        forAll(patches_[patchi], i) { count(patches_[patchi][i]); }
+    }
+    reduce(nFaces_, sumOp<label>());
+    reduce(nFull_, sumOp<label>());
 
     ++nBuilt_;
     Info<< "WENO5: built the upwind stencils once for " << nFaces_
         << " faces (" << nFull_ << " with the full five-cell stencil, the"
-        << " others fall back to WENO3/upwind); stencil sets built: "
-        << nBuilt_ << endl;
+        << " others fall back to WENO3/upwind; processor faces counted from"
+        << " both sides); halo cells: "
+        << returnReduce(nHalo(), sumOp<label>())
+        << "; stencil sets built: " << nBuilt_ << endl;
+}
+
+
+Foam::label Foam::WENO5Stencil::nHalo() const
+{
+    return halo_.valid() ? halo_().constructSize() - mesh_.nCells() : 0;
+}
+
+
+Foam::tmp<Foam::scalarField>
+Foam::WENO5Stencil::withHalo(const scalarField& cellValues) const
+{
+    if (!halo_.valid())
+    {
+        return tmp<scalarField>(cellValues);
+    }
+    tmp<scalarField> textended(new scalarField(cellValues));
+    halo_().distribute(textended.ref());
+    return textended;
 }

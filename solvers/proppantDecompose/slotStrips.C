@@ -1,0 +1,137 @@
+/*---------------------------------------------------------------------------*\
+    proppant-harness: strips across x, dealt out in turn (see slotStrips.H).
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "slotStrips.H"
+#include "addToRunTimeSelectionTable.H"
+#include "SortableList.H"
+#include "DynamicList.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(slotStrips, 0);
+    addToRunTimeSelectionTable(decompositionMethod, slotStrips, dictionary);
+    addToRunTimeSelectionTable
+    (
+        decompositionMethod, slotStrips, dictionaryRegion
+    );
+}
+
+
+namespace
+{
+
+Foam::label readStripsPerRank(const Foam::dictionary& coeffs)
+{
+    const Foam::label n = coeffs.lookupOrDefault<Foam::label>("stripsPerRank", 1);
+    if (n < 1)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "slotStrips: stripsPerRank must be a whole number >= 1, got "
+            << n << Foam::exit(Foam::FatalIOError);
+    }
+    return n;
+}
+
+} // End anonymous namespace
+
+
+Foam::slotStrips::slotStrips(const dictionary& decompDict)
+:
+    decompositionMethod(decompDict),
+    stripsPerRank_(readStripsPerRank(findCoeffsDict(typeName + "Coeffs")))
+{}
+
+
+Foam::slotStrips::slotStrips
+(
+    const dictionary& decompDict,
+    const word& regionName
+)
+:
+    decompositionMethod(decompDict, regionName),
+    stripsPerRank_(readStripsPerRank(findCoeffsDict(typeName + "Coeffs")))
+{}
+
+
+Foam::labelList Foam::slotStrips::decompose
+(
+    const pointField& points,
+    const scalarField& pointWeights
+) const
+{
+    const label nPoints = points.size();
+    const bool weighted = pointWeights.size() == nPoints && nPoints > 0;
+
+    // The points in order of x; a column (points with the same x, to a
+    // millionth of the span) never straddles two strips.
+    scalarField x(points.component(vector::X));
+    SortableList<scalar> sorted(x);
+    const labelList& order = sorted.indices();
+    const scalar span = nPoints ? sorted.last() - sorted.first() : 0;
+    const scalar sameColumn = 1e-6*max(span, VSMALL);
+
+    scalar total = 0;
+    forAll(points, i)
+    {
+        total += weighted ? pointWeights[i] : 1;
+    }
+    if (weighted && total <= 0)
+    {
+        FatalErrorInFunction
+            << "slotStrips: the cell weights sum to " << total
+            << " (they must be > 0)" << exit(FatalError);
+    }
+
+    // The columns: [starts[c], starts[c+1]) in sorted order
+    DynamicList<label> starts(nPoints/8 + 2);
+    for (label k = 0; k < nPoints; ++k)
+    {
+        if (k == 0 || sorted[k] - sorted[starts.last()] > sameColumn)
+        {
+            starts.append(k);
+        }
+    }
+    const label nColumns = starts.size();
+    starts.append(nPoints);
+    if (nColumns < nDomains_)
+    {
+        FatalErrorInFunction
+            << "slotStrips: " << nDomains_ << " ranks but only " << nColumns
+            << " columns of cells; use at most " << nColumns << " ranks"
+            << exit(FatalError);
+    }
+
+    // At most one strip per column: a finer split would leave ranks empty
+    const label nStrips = min(nDomains_*stripsPerRank_, nColumns);
+    if (nStrips < nDomains_*stripsPerRank_)
+    {
+        Info<< "slotStrips: " << nColumns << " columns for " << nDomains_
+            << " ranks x " << stripsPerRank_ << " strips: " << nStrips
+            << " strips of one column" << endl;
+    }
+
+    labelList rank(nPoints, 0);
+    scalar before = 0;  // weight of the columns left of the current one
+    for (label c = 0; c < nColumns; ++c)
+    {
+        scalar column = 0;
+        for (label j = starts[c]; j < starts[c + 1]; ++j)
+        {
+            column += weighted ? pointWeights[order[j]] : 1;
+        }
+        // the strip that holds the column's middle
+        const label strip = min
+        (
+            nStrips - 1,
+            label(std::floor((before + 0.5*column)/total*nStrips))
+        );
+        for (label j = starts[c]; j < starts[c + 1]; ++j)
+        {
+            rank[order[j]] = strip % nDomains_;
+        }
+        before += column;
+    }
+    return rank;
+}

@@ -1,0 +1,104 @@
+/*---------------------------------------------------------------------------*\
+    proppant-harness: a decomposition of the slot into strips across x.
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Class
+    Foam::slotStrips
+
+Description
+    Splits the slot into nDomains x stripsPerRank strips across x (whole
+    columns of cells each, with equal shares of the cells, or of the cell
+    weights when decomposePar is given a weightField) and deals them out to
+    the ranks in turn: strip s goes to rank s mod nDomains.
+
+    Why: one strip per rank (stripsPerRank 1, the same as simple (N 1 1))
+    suits the concentration method, whose cost is its cells. MP-PIC's cost
+    is mostly its parcels, and they move: all enter at the inlet, run along
+    the bottom and pile into a bank, so a contiguous split leaves one rank
+    holding every parcel for the first seconds (measured on the paper case:
+    the busiest rank held 2.0 x the mean at 1 s with simple (2 1 1), 1.12 x
+    with 20 interleaved strips of 10 columns). Several strips per rank share
+    the inlet, the current and the bank between the ranks at every time,
+    without predicting where the parcels go; the price is more processor
+    faces (one column of faces per strip boundary).
+
+Usage (system/decomposeParDict; the library is in controlDict's libs)
+    method      slotStrips;
+    coeffs
+    {
+        stripsPerRank   4;
+    }
+
+SourceFiles
+    slotStrips.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef slotStrips_H
+#define slotStrips_H
+
+#include "decompositionMethod.H"
+
+namespace Foam
+{
+
+class slotStrips
+:
+    public decompositionMethod
+{
+    //- Strips each rank gets (interleaved)
+    label stripsPerRank_;
+
+public:
+
+    TypeName("slotStrips");
+
+    explicit slotStrips(const dictionary& decompDict);
+
+    slotStrips(const dictionary& decompDict, const word& regionName);
+
+    virtual ~slotStrips() = default;
+
+    //- The strips need every cell's x at once: decomposePar, not in
+    //  parallel
+    virtual bool parallelAware() const
+    {
+        return false;
+    }
+
+    //- The rank of every point (cell centre) from its x and weight
+    virtual labelList decompose
+    (
+        const pointField& points,
+        const scalarField& pointWeights
+    ) const;
+
+    virtual labelList decompose(const pointField& points) const
+    {
+        return decompose(points, scalarField());
+    }
+
+    virtual labelList decompose
+    (
+        const polyMesh& mesh,
+        const pointField& points,
+        const scalarField& pointWeights
+    ) const
+    {
+        return decompose(points, pointWeights);
+    }
+
+    virtual labelList decompose
+    (
+        const labelListList& globalCellCells,
+        const pointField& cc,
+        const scalarField& cWeights
+    ) const
+    {
+        return decompose(cc, cWeights);
+    }
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,140 @@
+"""MPI runs (numberOfSubdomains > 1, `--np`): Allrun decomposes, runs mpirun and
+reconstructs; WENO5's stencils cross processor patches, so a decomposed run of the
+concentration method equals the serial one to round-off (prescribed flow) or to the
+pressure solver's tolerance (Darcy flow); MP-PIC keeps its proppant balance exact. Small
+meshes and short times only; the speed-ups are benchmarks/parallel_speedup.py's."""
+
+import re
+
+import numpy as np
+import pytest
+
+from harness.case.case import paper_case
+from harness.case.render import ranks, render_case
+from harness.checks.verify import advection
+from harness.cli import main
+from harness.errors import HarnessError
+from harness.results.fields import read_balance
+from harness.run.runner import case_ranks, run_case
+
+
+def _advect(tmp_path, n, profile, np_ranks):
+    with ranks(np_ranks):
+        return advection.run_advection(
+            tmp_path / f"np{np_ranks}", n, "WENO5", profile, advection.COURANT
+        )
+
+
+@pytest.mark.parametrize(
+    ("cells", "np_ranks"),
+    [
+        (16, 2),  # 8 columns a rank: each stencil crosses at most one processor patch
+        (16, 8),  # 2 columns a rank: N+2 lies two ranks away (a chain through a thin rank)
+    ],
+)
+def test_weno5_decomposed_equals_serial_to_round_off(tmp_path, toolchain, cells, np_ranks):
+    """Doubly periodic box (cyclic seams become processorCyclic patches), smooth and square
+    profiles, one period: every cell of the decomposed run equals the serial run."""
+    for profile in (advection.smooth_profile, advection.square_profile):
+        serial = _advect(tmp_path / profile.name, cells, profile, 1)
+        parallel = _advect(tmp_path / profile.name, cells, profile, np_ranks)
+        log = (parallel["case_dir"] / "log.concentrationTransportFoam").read_text()
+        assert f"with {np_ranks} ranks" in (parallel["case_dir"] / "log.Allrun").read_text()
+        # every face has the full stencil: the serial faces plus one column for each cut
+        # (a processor face counts on both sides; the x seam, cyclic serially, is a
+        # processorCyclic pair here and counts twice either way)
+        faces = 2 * cells * cells + 2 * cells + cells * (np_ranks - 1)
+        assert f"for {faces} faces ({faces} with the full five-cell stencil" in log
+        # the fields are written with 10 significant digits: round-off may flip the last
+        assert np.max(np.abs(parallel["c"] - serial["c"])) <= 2e-10
+        assert np.max(np.abs(serial["c"] - serial["c0"])) > 1e-4  # it did move
+
+
+def test_weno5_order_check_passes_decomposed(tmp_path, toolchain):
+    with ranks(2):
+        result = advection.smooth_orders(tmp_path, "WENO5", (16, 32))
+    assert result["order"] >= 4.5, result["rows"]
+    case_dir = next(tmp_path.glob("*N32/concentration"))
+    assert case_ranks(case_dir, toolchain) == 2
+
+
+def _slot(method, cells=(40, 10), end=0.4):
+    case = paper_case(1000)
+    case.set("cellsX", cells[0])
+    case.set("cellsY", cells[1])
+    case.set("endTime", end)
+    case.set("writeInterval", end)
+    return case
+
+
+def _run(case, method, folder, np_ranks):
+    case.set("numberOfSubdomains", np_ranks)
+    case_dir = render_case(case, method, folder)
+    result = run_case(case_dir, watchdog=120)
+    assert result.ok, result.message + "\n".join(result.log_tail)
+    return case_dir
+
+
+def test_concentration_slot_on_two_ranks_matches_serial(tmp_path, toolchain):
+    """The paper slot with the Darcy pressure solve: the inventory to 1e-6 and the field to
+    the pressure solver's tolerance."""
+    from foamlib import FoamFieldFile
+
+    dirs = {
+        n: _run(_slot("concentration"), "concentration", tmp_path / f"np{n}", n) for n in (1, 2)
+    }
+    b = {n: read_balance(d) for n, d in dirs.items()}
+    inv1, inv2 = (float(b[n]["inventory"].iloc[-1]) for n in (1, 2))
+    assert inv1 > 0
+    assert abs(inv2 - inv1) <= 1e-6 * inv1
+    c = {n: np.asarray(FoamFieldFile(d / "0.4" / "C").internal_field) for n, d in dirs.items()}
+    assert np.max(np.abs(c[2] - c[1])) < 1e-4
+    assert (dirs[2] / "processor1").is_dir() and (dirs[2] / "log.reconstructPar").is_file()
+
+
+def test_mppic_slot_on_two_ranks_keeps_the_balance(tmp_path, toolchain):
+    """Parcels cross the processor patch without loss or duplication: the solver's balance
+    (in slot + escaped - injected) stays at round-off, the injection is the serial run's,
+    and the balance file records the busiest rank's parcels."""
+    dirs = {n: _run(_slot("mppic"), "mppic", tmp_path / f"np{n}", n) for n in (1, 2)}
+    b = {n: read_balance(d) for n, d in dirs.items()}
+    injected = float(b[2]["massInjected"].iloc[-1])
+    assert injected > 0
+    assert abs(injected - float(b[1]["massInjected"].iloc[-1])) <= 1e-9 * injected
+    assert float(b[2]["balanceError"].abs().max()) <= 1e-10 * injected
+    last = b[2].iloc[-1]
+    assert last["nParcels"] > 100
+    assert last["nParcels"] / 2 <= last["maxParcelsPerRank"] <= last["nParcels"]
+    serial = b[1].iloc[-1]
+    assert serial["maxParcelsPerRank"] == serial["nParcels"]
+    # the parcels cross into the second strip by the end (the front passed x = 0.5 m)
+    lagrangian = dirs[2] / "0.4" / "lagrangian" / "kinematicCloud" / "positions"
+    assert lagrangian.is_file()
+
+
+def test_np_on_the_command_line(tmp_path, toolchain, capsys):
+    out = tmp_path / "render"
+    assert main(["render", "--re", "100", "--np", "2", "--out", str(out)]) == 0
+    for method in ("concentration", "mppic"):
+        text = (out / method / "constant" / "caseParameters").read_text()
+        assert re.search(r"^numberOfSubdomains\s+2;", text, re.M)
+        assert case_ranks(out / method, toolchain) == 2
+    # a case narrower than N columns: one rank per column
+    narrow = tmp_path / "narrow"
+    args = ["render", "--re", "100", "--np", "8", "--cells", "4", "4", "--out", str(narrow)]
+    assert main([*args, "--method", "concentration"]) == 0
+    text = (narrow / "concentration" / "constant" / "caseParameters").read_text()
+    assert re.search(r"^numberOfSubdomains\s+4;", text, re.M)
+
+
+def test_bad_rank_counts_are_refused_by_name(tmp_path, capsys):
+    with pytest.raises(SystemExit) as stop:
+        main(["render", "--re", "100", "--np", "0", "--out", str(tmp_path / "a")])
+    assert stop.value.code == 2
+    assert "--np: must be a whole number from 1 to 1024, got 0" in capsys.readouterr().err
+    case = paper_case(100)
+    case.set("numberOfSubdomains", 101)
+    with pytest.raises(HarnessError, match=r"numberOfSubdomains.*cellsX"):
+        case.validate()
+    assert main(["run", "--case-dir", str(tmp_path), "--np", "2"]) != 0
+    assert "--np" in capsys.readouterr().err
