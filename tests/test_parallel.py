@@ -4,7 +4,12 @@ concentration method equals the serial one to round-off (prescribed flow) or to 
 pressure solver's tolerance (Darcy flow); MP-PIC keeps its proppant balance exact. Small
 meshes and short times only; the speed-ups are benchmarks/parallel_speedup.py's."""
 
+import os
 import re
+import signal
+import threading
+import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -138,3 +143,76 @@ def test_bad_rank_counts_are_refused_by_name(tmp_path, capsys):
         case.validate()
     assert main(["run", "--case-dir", str(tmp_path), "--np", "2"]) != 0
     assert "--np" in capsys.readouterr().err
+
+
+def _ranks_of(case_dir):
+    """PIDs of the solver ranks running in case_dir (their cwd)."""
+    found = []
+    for proc in Path("/proc").iterdir():
+        if not proc.name.isdigit():
+            continue
+        try:
+            cmd = (proc / "cmdline").read_bytes().split(b"\0")
+            cwd = (proc / "cwd").resolve()
+        except OSError:
+            continue
+        if b"-parallel" in cmd and cwd == case_dir.resolve() and b"mpirun" not in cmd[0]:
+            found.append(int(proc.name))
+    return found
+
+
+def test_a_dead_rank_fails_the_run_and_leaves_no_rank_behind(tmp_path, toolchain):
+    case = _slot("concentration", cells=(40, 10), end=200.0)
+    case.set("writeInterval", 100.0)
+    case.set("numberOfSubdomains", 2)
+    case_dir = render_case(case, "concentration", tmp_path / "dead")
+    outcome = {}
+    runner = threading.Thread(target=lambda: outcome.update(r=run_case(case_dir, watchdog=60)))
+    runner.start()
+    deadline = time.monotonic() + 60
+    pids = []
+    while time.monotonic() < deadline and len(pids) < 2:
+        time.sleep(0.2)
+        pids = _ranks_of(case_dir)
+    assert len(pids) == 2, "both ranks should be running"
+    os.kill(max(pids), signal.SIGKILL)
+    runner.join(timeout=60)
+    result = outcome["r"]
+    assert result.status == "failed", result
+    assert result.message.startswith("concentrationTransportFoam failed"), result.message
+    assert any("signal 9" in line or "Killed" in line for line in result.log_tail), result.log_tail
+    time.sleep(0.5)
+    assert _ranks_of(case_dir) == []
+
+
+def test_mppic_averaging_crosses_processor_patches(tmp_path, toolchain):
+    """The same initial parcels (written positions, no injection) on one rank and on two
+    ranks of one-column strips (every cell beside a processor patch): the particle fraction
+    after two steps is the same to the written digits, so the cloud-in-cell weights that
+    cross a processor face reach the cell across (folded back, as before the halo, the
+    cells beside the cut differed by 8e-3)."""
+    from foamlib import FoamFieldFile
+
+    fields = {}
+    for n in (1, 2):
+        case = paper_case(100)
+        case.closed = True
+        for name, value in (
+            ("cellsX", 20),
+            ("cellsY", 10),
+            ("initialConcentration", 0.3),
+            ("inletConcentration", 0.0),
+            ("deltaT", 0.002),
+            ("endTime", 0.004),
+            ("writeInterval", 0.004),
+            ("numberOfSubdomains", n),
+        ):
+            case.set(name, value)
+        case_dir = render_case(case, "mppic", tmp_path / f"np{n}")
+        result = run_case(case_dir, watchdog=60)
+        assert result.ok, result.message + "\n".join(result.log_tail)
+        fields[n] = np.asarray(FoamFieldFile(case_dir / "0.004" / "alphaP").internal_field)
+    log = (tmp_path / "np2" / "log.fracturePICFoam").read_text()
+    assert "halo cells across processor patches: 200" in log  # 20 strips of one column
+    assert fields[1].max() > 0.3
+    assert np.max(np.abs(fields[2] - fields[1])) <= 2e-10

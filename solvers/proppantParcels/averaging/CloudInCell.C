@@ -122,6 +122,56 @@ void Foam::CloudInCell<Type>::smooth()
 
 
 template<class Type>
+void Foam::CloudInCell<Type>::collectHalo()
+{
+    const mapDistribute* map = stencil_.halo();
+    if (!map)
+    {
+        return;
+    }
+    // Reverse distribution with summation: every rank's deposits into a
+    // halo cell end up added to that cell on its owner rank.
+    const label nCells = data_.size();
+    List<Type> sums(nCells + haloSums_.size(), Zero);
+    SubList<Type>(sums, haloSums_.size(), nCells) = haloSums_;
+    mapDistributeBase::distribute
+    (
+        Pstream::commsTypes::nonBlocking,
+        List<labelPair>(),
+        nCells,
+        map->constructMap(),
+        map->constructHasFlip(),
+        map->subMap(),
+        map->subHasFlip(),
+        sums,
+        plusEqOp<Type>(),
+        flipOp(),
+        Type(Zero)
+    );
+    const scalarField& V = this->mesh_.V();
+    forAll(data_, c)
+    {
+        data_[c] += sums[c]/V[c];
+    }
+    haloSums_ = Zero;
+}
+
+
+template<class Type>
+void Foam::CloudInCell<Type>::refreshHalo()
+{
+    const mapDistribute* map = stencil_.halo();
+    if (!map)
+    {
+        return;
+    }
+    List<Type> values(data_);
+    map->distribute(values);
+    haloValues_ = SubList<Type>(values, haloValues_.size(), data_.size());
+}
+
+
+template<class Type>
 void Foam::CloudInCell<Type>::updateGrad()
 {
     dataGrad_ =
@@ -142,7 +192,9 @@ Foam::CloudInCell<Type>::CloudInCell
     stencil_(cloudInCellStencil::New(mesh)),
     smoothingWidth_(readSmoothingWidth(dict)),
     data_(FieldField<Field, Type>::operator[](0)),
-    dataGrad_(mesh.nCells(), Zero)
+    dataGrad_(mesh.nCells(), Zero),
+    haloSums_(stencil_.nHalo(), Zero),
+    haloValues_(stencil_.nHalo(), Zero)
 {}
 
 
@@ -153,7 +205,9 @@ Foam::CloudInCell<Type>::CloudInCell(const CloudInCell<Type>& am)
     stencil_(am.stencil_),
     smoothingWidth_(am.smoothingWidth_),
     data_(FieldField<Field, Type>::operator[](0)),
-    dataGrad_(am.dataGrad_)
+    dataGrad_(am.dataGrad_),
+    haloSums_(am.haloSums_),
+    haloValues_(am.haloValues_)
 {}
 
 
@@ -168,10 +222,18 @@ void Foam::CloudInCell<Type>::add
     cloudInCellStencil::weights box;
     stencil_.weightsAt(tetIs.cell(), position(y, tetIs), box);
     const scalarField& V = this->mesh_.V();
+    const label nCells = data_.size();
     for (label i = 0; i < box.n; ++i)
     {
         const label c = box.cells[i];
-        data_[c] += (box.w[i]/V[c])*value;
+        if (c < nCells)
+        {
+            data_[c] += (box.w[i]/V[c])*value;
+        }
+        else
+        {
+            haloSums_[c - nCells] += box.w[i]*value;
+        }
     }
 }
 
@@ -187,7 +249,7 @@ Type Foam::CloudInCell<Type>::interpolate
     Type result(Zero);
     for (label i = 0; i < box.n; ++i)
     {
-        result += box.w[i]*data_[box.cells[i]];
+        result += box.w[i]*valueAt(box.cells[i]);
     }
     return result;
 }
@@ -207,17 +269,21 @@ Foam::CloudInCell<Type>::interpolateGrad
 template<class Type>
 void Foam::CloudInCell<Type>::average()
 {
+    collectHalo();
     smooth();
     updateGrad();
+    refreshHalo();
 }
 
 
 template<class Type>
 void Foam::CloudInCell<Type>::average(const AveragingMethod<scalar>& weight)
 {
+    collectHalo();
     smooth();
     // The base divides by max(weight, SMALL) and updates the gradient
     AveragingMethod<Type>::average(weight);
+    refreshHalo();
 }
 
 

@@ -28,12 +28,15 @@ Description
     t_d prod_{e != d}(1 - t_e), and to the diagonal neighbours with the
     products of the t's; per unit cell volume, as OpenFOAM's averages hold
     their sums (value/V of the receiving cell). The weights sum to 1; a
-    neighbour that does not exist (walls, any non-coupled boundary, and for
-    now processor patches) gives its weight back to the cell it would have
+    neighbour that does not exist (walls, any non-coupled boundary) gives
+    its weight back to the cell it would have
     been reached from, so sum(V data) is the sum of the values added, to
     round-off. Empty directions are ignored, cyclic patches are crossed.
     The mesh data come from cloudInCellStencil (built once per mesh; see
-    there for the details, the processor-patch plan and the limits).
+    there for the details and the limits). Decomposed, a box cell across a
+    processor face is a halo cell: its deposits go to its owner rank in
+    average(), which then gives the halo its owners' values for
+    interpolate, so a decomposed average equals the serial one.
 
     interpolate: the same weights as a gather, sum_S w_S data[cell_S], so a
     parcel reads back the field it deposits into.
@@ -101,6 +104,13 @@ private:
     //- The cell gradient
     Field<TypeGrad> dataGrad_;
 
+    //- Decomposed: the deposits into halo cells (value x weight, not yet
+    //  per volume) until average() sends them to their owners
+    Field<Type> haloSums_;
+
+    //- Decomposed: the halo cells' values after average(), for interpolate
+    Field<Type> haloValues_;
+
 
     // Private Member Functions
 
@@ -110,6 +120,18 @@ private:
         point position(const barycentric& y, const tetIndices& tetIs) const
         {
             return tetIs.tet(this->mesh_).barycentricToPoint(y);
+        }
+
+        //- Add the halo deposits of every rank to their owner cells
+        void collectHalo();
+
+        //- Give the halo cells their owners' values
+        void refreshHalo();
+
+        //- The value of a box cell (local or halo)
+        const Type& valueAt(const label c) const
+        {
+            return c < data_.size() ? data_[c] : haloValues_[c - data_.size()];
         }
 
         //- Smooth the cell values (width > 0)

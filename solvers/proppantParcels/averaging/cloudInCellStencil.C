@@ -9,6 +9,8 @@
 #include "processorPolyPatch.H"
 #include "emptyPolyPatch.H"
 #include "cellModel.H"
+#include "syncTools.H"
+#include "globalIndex.H"
 
 namespace Foam
 {
@@ -56,6 +58,33 @@ void Foam::cloudInCellStencil::buildDirections()
         }
     }
 
+    // Decomposed: the cell across each processor face, as a global label and
+    // its centre (a halo cell once compacted below)
+    const label nInternal = mesh.nInternalFaces();
+    const globalIndex globalCells(mesh.nCells());
+    labelList nbrGlobal(mesh.nFaces() - nInternal, -1);
+    pointField nbrCentre;
+    if (Pstream::parRun())
+    {
+        forAll(bm, patchi)
+        {
+            const polyPatch& pp = bm[patchi];
+            if (isA<processorPolyPatch>(pp))
+            {
+                forAll(pp, i)
+                {
+                    nbrGlobal[pp.start() + i - nInternal] =
+                        globalCells.toGlobal(pp.faceCells()[i]);
+                }
+            }
+        }
+        syncTools::swapBoundaryFaceList(mesh, nbrGlobal);
+        syncTools::swapBoundaryCellPositions(mesh, C, nbrCentre);
+    }
+    // Sides across a processor face, to be given their halo cell
+    DynamicList<side*> haloSides;
+    DynamicList<label> haloCells;
+
     auto onEmpty = [&](const label facei)
     {
         return
@@ -89,8 +118,15 @@ void Foam::cloudInCellStencil::buildDirections()
                 across = own[h];
                 beyond = (Cf[h] - C[across]) & (Sf[h]/mag(Sf[h]));
             }
-            // Walls, other non-coupled patches and processor patches: none
-            // across (the weight is folded back); s.face keeps the face.
+            else if (isA<processorPolyPatch>(pp) && Pstream::parRun())
+            {
+                // the cell across on the neighbour rank: a halo cell
+                beyond = (nbrCentre[f - nInternal] - Cf[f]) & n;
+                haloSides.append(&s);
+                haloCells.append(nbrGlobal[f - nInternal]);
+            }
+            // Walls and other non-coupled patches: none across (the weight
+            // is folded back); s.face keeps the face.
         }
         if (!(toFace > 0 && beyond > 0))
         {
@@ -152,6 +188,18 @@ void Foam::cloudInCellStencil::buildDirections()
         }
         nDirections_[c] = nD;
     }
+
+    // Global labels -> halo cells numbered after the local ones
+    if (Pstream::parRun())
+    {
+        labelList elements(haloCells);
+        List<Map<label>> compactMap;
+        halo_.reset(new mapDistribute(globalCells, elements, compactMap));
+        forAll(haloSides, i)
+        {
+            haloSides[i]->cell = elements[i];
+        }
+    }
 }
 
 
@@ -208,8 +256,10 @@ void Foam::cloudInCellStencil::buildTargets()
                     {
                         box[S] = own.cell;
                     }
-                    else if (from >= 0)
+                    else if (from >= 0 && from < nCells)
                     {
+                        // (a halo cell has no sides here: its box cells are
+                        // reached through the other direction)
                         const side* s = matchingSide(from, own.normal);
                         box[S] = s ? s->cell : -1;
                     }
@@ -259,7 +309,6 @@ void Foam::cloudInCellStencil::build()
     const fvMesh& mesh = this->mesh_;
     label nSides = 0;
     label nClosed = 0;
-    label nProcessor = 0;
     forAll(nDirections_, c)
     {
         for (label d = 0; d < nDirections_[c]; ++d)
@@ -270,19 +319,6 @@ void Foam::cloudInCellStencil::build()
                 if (s.cell < 0)
                 {
                     ++nClosed;
-                    if
-                    (
-                        isA<processorPolyPatch>
-                        (
-                            mesh.boundaryMesh()
-                            [
-                                mesh.boundaryMesh().whichPatch(s.face)
-                            ]
-                        )
-                    )
-                    {
-                        ++nProcessor;
-                    }
                 }
             }
         }
@@ -293,13 +329,9 @@ void Foam::cloudInCellStencil::build()
         << returnReduce(nSides, sumOp<label>()) << " cell sides, "
         << returnReduce(nClosed, sumOp<label>())
         << " with no cell across: their weight folds back";
-    reduce(nProcessor, sumOp<label>());
-    if (nProcessor)
-    {
-        Info<< "; " << nProcessor << " of them on processor patches, which"
-            << " are not exchanged yet";
-    }
-    Info<< "); stencil sets built: " << nBuilt_ << endl;
+    Info<< "; halo cells across processor patches: "
+        << returnReduce(nHalo(), sumOp<label>())
+        << "); stencil sets built: " << nBuilt_ << endl;
 }
 
 
@@ -314,3 +346,9 @@ Foam::cloudInCellStencil::cloudInCellStencil(const fvMesh& mesh)
 
 
 // ************************************************************************* //
+
+
+Foam::label Foam::cloudInCellStencil::nHalo() const
+{
+    return halo_.valid() ? halo_().constructSize() - mesh_.nCells() : 0;
+}

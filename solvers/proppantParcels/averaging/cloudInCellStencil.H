@@ -36,7 +36,7 @@ Description
     Box cell S (the set of directions stepped) takes the weight
         prod_{d in S} t_d  prod_{d not in S} (1 - t_d),
     which sum to 1 (multilinear cloud-in-cell). A box cell that does not
-    exist (a wall, any non-coupled boundary, a processor patch) gives its
+    exist (a wall, any non-coupled boundary) gives its
     weight to the box cell it would have been reached from (the same set
     with one direction fewer, one that exists where there is a choice), down
     to c itself, so that nothing is lost. Per cell and per choice of sides
@@ -49,13 +49,16 @@ Description
     [0, 1/2] clip; taking the face's own position keeps the weights
     continuous on graded meshes too.)
 
-    Processor patches: the weight that would cross one is folded back to
-    its cell for now (mass is kept; the fraction near the processor
-    boundary is that of a wall). The sides keep the processor face, so an
-    exchange can be added: deposit the crossing weights into a buffer per
-    processor face, swap the buffers, and add them to the cells on the
-    other side (diagonals through a second face need the neighbour's
-    transverse sides too).
+    Processor patches: the cell across a processor face is a halo cell,
+    numbered after the local cells (a mapDistribute of OpenFOAM's compact
+    numbering, from the neighbour's global cell labels and centres swapped
+    over the boundary faces); CloudInCell deposits into the halo and sends
+    the sums to their owners, and reads the halo back for interpolation. A
+    diagonal box cell beyond a halo cell is reached through the other
+    direction (the local transverse neighbour's own processor side), so a
+    decomposition whose processor faces all face one way (slotStrips:
+    strips across x) has every box cell; where both paths cross processor
+    faces (the corner of a 2D split) the diagonal's weight folds back.
 
     Not supported, with a FatalError: non-hexahedral cells (the message
     names the cell), non-cyclic coupled patches (cyclicAMI ...), rotational
@@ -72,6 +75,7 @@ SourceFiles
 #include "MeshObject.H"
 #include "fvMesh.H"
 #include "FixedList.H"
+#include "mapDistribute.H"
 
 namespace Foam
 {
@@ -121,6 +125,9 @@ private:
     //  cell that receives the weight of each box cell, fold-back included
     List<FixedList<FixedList<label, maxBox>, maxBox>> targets_;
 
+    //- The halo exchange of a decomposed run (null in a serial run)
+    autoPtr<mapDistribute> halo_;
+
     //- Number of stencil sets built in this process (for logs and tests)
     static label nBuilt_;
 
@@ -161,6 +168,12 @@ public:
         }
 
         static label nBuilt() { return nBuilt_; }
+
+        //- The halo exchange (nullptr in a serial run)
+        const mapDistribute* halo() const { return halo_.get(); }
+
+        //- Number of halo cells (0 in a serial run)
+        label nHalo() const;
 
 
     // Evaluation
