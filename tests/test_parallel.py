@@ -216,3 +216,25 @@ def test_mppic_averaging_crosses_processor_patches(tmp_path, toolchain):
     assert "halo cells across processor patches: 200" in log  # 20 strips of one column
     assert fields[1].max() > 0.3
     assert np.max(np.abs(fields[2] - fields[1])) <= 2e-10
+
+
+def test_slot_strips_follow_a_weight_field(tmp_path, toolchain):
+    """decomposePar's weightField reaches slotStrips: cells of weight 3 in the left half and
+    1 in the right put the cut of two strips at a third of the slot (33 of 100 columns)."""
+    case = paper_case(1000)
+    case.set("numberOfSubdomains", 2)
+    case_dir = render_case(case, "concentration", tmp_path / "weighted")
+    (case_dir / "0").mkdir()
+    weights = " ".join("3" if ix < 50 else "1" for _ in range(25) for ix in range(100))
+    (case_dir / "0" / "w").write_text(
+        "FoamFile { version 2.0; format ascii; class volScalarField; object w; }\n"
+        "dimensions [0 0 0 0 0 0 0];\n"
+        f"internalField nonuniform List<scalar> 2500({weights});\n"
+        'boundaryField { ".*" { type zeroGradient; } frontAndBack { type empty; } }\n'
+    )
+    with open(case_dir / "system" / "decomposeParDict", "a") as fh:
+        fh.write("weightField w;\n")
+    for args in (["blockMesh"], ["decomposePar", "-force"]):
+        out = toolchain.run(args, cwd=case_dir)
+        assert out.returncode == 0, out.stdout[-2000:]
+    assert re.findall(r"Number of cells = (\d+)", out.stdout) == ["825", "1675"]
