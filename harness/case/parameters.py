@@ -501,8 +501,9 @@ PARAMETERS: dict[str, Spec] = _specs(
         "",
         "MPI ranks the solver runs on: above 1, Allrun decomposes the case "
         "(system/decomposeParDict), runs the solver with mpirun -parallel and reconstructs "
-        "the fields; results equal the serial run's (concentration: to round-off; MP-PIC: "
-        "statistically)",
+        "the fields; results equal the serial run's (concentration: to round-off with a "
+        "prescribed flow, to the pressure solver's tolerance with Darcy flow; MP-PIC: "
+        "statistically, another sample of its random injection)",
         "numerics",
         1,
         1024,
