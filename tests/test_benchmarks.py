@@ -47,3 +47,30 @@ def test_mppic_benchmark_reports_ratio_parcels_and_sensitivity():
     assert set(r["sensitivity_parcelsPerCell"]) == {"parcelsPerCell 10", "parcelsPerCell 20"}
     assert all(v["status"] == "ok" for v in r["sensitivity_parcelsPerCell"].values())
     assert all(v["mean_per_occupied_cell"] > 0 for v in r["parcels_per_occupied_cell"].values())
+
+
+def test_parallel_benchmark_reports_speedups_imbalance_and_a_cost_model():
+    r = run_json(
+        "parallel_speedup.py",
+        "--meshes",
+        "20x5",
+        "--end-time",
+        "0.1",
+        "--methods",
+        "concentration,mppic",
+    )
+    assert r["np"] == 2
+    for method in ("concentration", "mppic"):
+        row = r["methods"][method]["rows"][0]
+        assert row["serial"]["ranks"] == 1 and row["parallel"]["ranks"] == 2
+        assert row["serial"]["steps"] == row["parallel"]["steps"] > 0
+        ratio = row["serial"]["solver_s"] / row["parallel"]["solver_s"]
+        assert row["speedup"] == pytest.approx(ratio, rel=1e-12)
+        model = r["methods"][method]["cost_model"]
+        assert model["s_per_cell_step"] > 0
+        f = model["serial_fraction"]
+        assert 0 <= f <= 1
+        assert model["predicted_speedup"]["16"] == pytest.approx(1 / (f + (1 - f) / 16))
+    mppic = r["methods"]["mppic"]["rows"][0]["parallel"]
+    assert 1 <= mppic["imbalance_mean"] <= mppic["imbalance_max"] <= 2
+    assert r["methods"]["mppic"]["cost_model"]["s_per_parcel_step"] > 0

@@ -19,6 +19,7 @@ from harness.case.render import ranks, render_case
 from harness.checks.verify import advection
 from harness.cli import main
 from harness.errors import HarnessError
+from harness.results.casedata import load
 from harness.results.fields import read_balance
 from harness.run.runner import case_ranks, run_case
 
@@ -109,12 +110,18 @@ def test_mppic_slot_on_two_ranks_keeps_the_balance(tmp_path, toolchain):
     assert float(b[2]["balanceError"].abs().max()) <= 1e-10 * injected
     last = b[2].iloc[-1]
     assert last["nParcels"] > 100
-    assert last["nParcels"] / 2 <= last["maxParcelsPerRank"] <= last["nParcels"]
+    # both ranks hold parcels by the end: the interleaved strips share the inlet's
+    assert last["nParcels"] / 2 <= last["maxParcelsPerRank"] < last["nParcels"]
     serial = b[1].iloc[-1]
     assert serial["maxParcelsPerRank"] == serial["nParcels"]
-    # the parcels cross into the second strip by the end (the front passed x = 0.5 m)
-    lagrangian = dirs[2] / "0.4" / "lagrangian" / "kinematicCloud" / "positions"
-    assert lagrangian.is_file()
+    # the run's summary figure: the busiest rank over the mean, between 1 and 2
+    data = load(dirs[2])
+    assert data.ranks == 2
+    imbalance = data.parcel_imbalance
+    assert imbalance is not None
+    assert 1 <= imbalance["mean"] <= imbalance["max"] <= 2
+    assert imbalance["mean"] < 2
+    assert load(dirs[1]).parcel_imbalance is None
 
 
 def test_np_on_the_command_line(tmp_path, toolchain, capsys):
