@@ -7,6 +7,7 @@
 #include "fracturePICControls.H"
 #include "proppantClosures.H"
 #include "slotAperture.H"
+#include "faceToCellReconstruction.H"
 #include "fvCFD.H"
 #include "constrainHbyA.H"
 #include "constrainPressure.H"
@@ -53,6 +54,7 @@ Foam::slotFluid::slotFluid
     closures_(closures),
     controls_(controls),
     slot_(slotAperture::New(mesh)),
+    reconstruct_(faceToCellReconstruction::New(mesh)),
     rhoFluid_("rhoFluid", dimDensity, closures.rhoFluid()),
     nuFluid_("nuFluid", dimViscosity, closures.muFluid()/closures.rhoFluid()),
     U_(startField("U", mesh), mesh),
@@ -157,7 +159,7 @@ void Foam::slotFluid::solvePressure
     // the parcels' explicit force, both reconstructed from face values.
     const surfaceScalarField pressureFlux(pEqn.flux()/alphaFluidFace_);
     phi_ = phiHbyA - pressureFlux;
-    U_ = HbyA + rAU_()*fvc::reconstruct((parcelForceFlux_() - pressureFlux)/rAUf_());
+    U_ = HbyA + rAU_()*reconstruct_((parcelForceFlux_() - pressureFlux)/rAUf_());
     U_.correctBoundaryConditions();
 }
 
@@ -278,7 +280,7 @@ void Foam::slotFluid::predictMomentum()
         solve
         (
             UEqn
-         == fvc::reconstruct
+         == reconstruct_
             (
                 parcelForceFlux_()/rAUf_()
               - slot_.ratioFace()*fvc::snGrad(p_)*mesh_.magSf()
@@ -328,7 +330,7 @@ void Foam::slotFluid::correctVelocity()
     // the friction gradient (0.13 instead of 0.2 m/s in a clear slot at
     // 100 cP) and would brake the injected parcels: take the cell velocity
     // of the face fluxes instead.
-    U_ = fvc::reconstruct(phi_);
+    U_ = reconstruct_(phi_);
     U_.correctBoundaryConditions();
 }
 

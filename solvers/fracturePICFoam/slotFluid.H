@@ -58,6 +58,7 @@ namespace Foam
 class proppantClosures;
 class fracturePICControls;
 class slotAperture;
+class faceToCellReconstruction;
 
 class slotFluid
 {
@@ -68,6 +69,7 @@ class slotFluid
         const proppantClosures& closures_;
         const fracturePICControls& controls_;
         const slotAperture& slot_;
+        const faceToCellReconstruction& reconstruct_;
 
     // Fluid constants
 

@@ -111,17 +111,20 @@ Foam::forceSuSp Foam::PackingBarrierForce<CloudType>::calcNonCoupled
     const labelUList& nei = mesh.neighbour();
     const cell& faces = mesh.cells()[celli];
 
-    // Ramp of the packing across each face of this cell (0 where free)
-    scalar hMax = 0;
-    scalarList hAcross(faces.size(), scalar(0));
-    forAll(faces, i)
+    // Ramp of the packing across each face of this cell (0 where free); read
+    // twice rather than stored: a list per call was a heap allocation for
+    // every parcel of every step, most of them far from any packed cell
+    auto across = [&](const label facei)
     {
-        const label facei = faces[i];
-        hAcross[i] =
+        return
             mesh.isInternalFace(facei)
           ? hold_[own[facei] == celli ? nei[facei] : own[facei]]
           : holdAcross_[facei - mesh.nInternalFaces()];
-        hMax = max(hMax, hAcross[i]);
+    };
+    scalar hMax = 0;
+    for (const label facei : faces)
+    {
+        hMax = max(hMax, across(facei));
     }
     if (hMax <= 0)
     {
@@ -146,13 +149,13 @@ Foam::forceSuSp Foam::PackingBarrierForce<CloudType>::calcNonCoupled
 
     const vector U(p.U());
     vector Unew(U);
-    forAll(faces, i)
+    for (const label facei : faces)
     {
-        if (hAcross[i] <= 0)
+        const scalar h = across(facei);
+        if (h <= 0)
         {
             continue;
         }
-        const label facei = faces[i];
         // Outward normal of the face seen from this cell (from the mesh's
         // face areas: Sf()[facei] would read past the internal faces)
         const vector& S = mesh.faceAreas()[facei];
@@ -161,7 +164,7 @@ Foam::forceSuSp Foam::PackingBarrierForce<CloudType>::calcNonCoupled
         {
             n = -n;
         }
-        Unew -= hAcross[i]*max((Unew & n) + dt*(a & n), 0)*n;
+        Unew -= h*max((Unew & n) + dt*(a & n), 0)*n;
     }
 
     value.Su() = mass*(Unew - U)/dt;

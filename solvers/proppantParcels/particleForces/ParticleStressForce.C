@@ -32,7 +32,8 @@ Foam::ParticleStressForce<CloudType>::ParticleStressForce
     gradTau_(mesh.nCells(), Zero),
     inverseBulkDensity_(mesh.nCells(), 0),
     snGradTau_(mesh.nFaces(), 0),
-    maxAcceleration_(mesh.nCells(), 0)
+    maxAcceleration_(mesh.nCells(), 0),
+    stressed_(mesh.nCells(), false)
 {
     // Cell size over the solved directions (a 2D mesh is one cell thick).
     const Vector<label>& geomD = mesh.geometricD();
@@ -82,7 +83,8 @@ Foam::ParticleStressForce<CloudType>::ParticleStressForce
     gradTau_(ps.gradTau_),
     inverseBulkDensity_(ps.inverseBulkDensity_),
     snGradTau_(ps.snGradTau_),
-    maxAcceleration_(ps.maxAcceleration_)
+    maxAcceleration_(ps.maxAcceleration_),
+    stressed_(ps.stressed_)
 {}
 
 
@@ -159,6 +161,24 @@ void Foam::ParticleStressForce<CloudType>::cacheFields(const bool store)
             }
         }
     }
+
+    // The cells where the force can be non-zero: a stress gradient in the
+    // cell or across one of its faces (elsewhere it is exactly zero)
+    forAll(stressed_, celli)
+    {
+        stressed_[celli] = gradTau_[celli] != vector::zero;
+    }
+    forAll(snGradTau_, facei)
+    {
+        if (snGradTau_[facei] != 0)
+        {
+            stressed_[mesh.faceOwner()[facei]] = true;
+            if (facei < mesh.nInternalFaces())
+            {
+                stressed_[nei[facei]] = true;
+            }
+        }
+    }
 }
 
 
@@ -174,8 +194,12 @@ Foam::forceSuSp Foam::ParticleStressForce<CloudType>::calcNonCoupled
 ) const
 {
     forceSuSp value(Zero);
-    const fvMesh& mesh = this->mesh();
     const label celli = p.cell();
+    if (!stressed_[celli])
+    {
+        return value;  // the suspension away from any bank: no stress
+    }
+    const fvMesh& mesh = this->mesh();
     const vector& G = gradTau_[celli];
     const point& C = mesh.C()[celli];
     const vector x(p.position() - C);

@@ -101,6 +101,10 @@ class ParticleStressForce
     //- Largest acceleration of each cell [m/s^2]
     scalarField maxAcceleration_;
 
+    //- Cells with a stress gradient in them or across a face (the force is
+    //  exactly zero in the others)
+    boolList stressed_;
+
 public:
 
     TypeName("particleStress");
