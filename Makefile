@@ -5,9 +5,10 @@
 
 BUILD ?= $(CURDIR)/build
 VENV  := $(CURDIR)/.venv
-PYTEST_ARGS ?=
+# every core (pytest-xdist); PYTEST_ARGS= runs the suite in one process
+PYTEST_ARGS ?= -n auto
 
-.PHONY: setup system openfoam-source solvers venv run test lint clean
+.PHONY: setup system openfoam-source solvers venv run test lint clean slurm slurm-stop
 
 setup: system openfoam-source solvers venv
 
@@ -36,6 +37,14 @@ lint: venv
 	@$(VENV)/bin/mypy
 
 # Removes build products and the venv; run folders under reports/ are kept.
+# A single-node Slurm on this machine (installs slurm-wlm and munge, writes slurm.conf,
+# starts munged, slurmctld, slurmd; idempotent), for `--executor slurm` and its tests.
+slurm:
+	@bash scripts/slurm.sh start
+
+slurm-stop:
+	@bash scripts/slurm.sh stop
+
 clean:
 	rm -rf $(BUILD) $(VENV)
 	find solvers -depth \( -name lnInclude -o -path '*/Make/linux64*' \) -exec rm -rf {} +

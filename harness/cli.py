@@ -17,6 +17,7 @@ from .errors import HarnessError, Interrupted, UsageError
 
 if TYPE_CHECKING:
     from .case.case import Case
+    from .run.slurm import SlurmOptions
 
 SUBCOMMANDS = {
     "run": "render, mesh and run a case with one or both methods",
@@ -74,6 +75,56 @@ def _add_np(p: argparse.ArgumentParser) -> None:
     )
 
 
+def _add_executor(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group("where the cases run")
+    g.add_argument(
+        "--executor",
+        choices=("local", "slurm"),
+        default="local",
+        help="local: one solver per core on this machine (default); slurm: each case a "
+        "Slurm job (sbatch.sh next to its Allrun), the harness waits for them",
+    )
+    g.add_argument("--partition", metavar="NAME", help="Slurm partition (default: the cluster's)")
+    g.add_argument(
+        "--time", metavar="LIMIT", help="Slurm time limit of each job, e.g. 30, 2:00:00, 1-0"
+    )
+    g.add_argument("--account", metavar="NAME", help="Slurm account to charge")
+    g.add_argument(
+        "--sbatch-option",
+        action="append",
+        default=[],
+        metavar="--NAME[=VALUE]",
+        help="any other sbatch option for each job (repeatable), e.g. --sbatch-option=--qos=long",
+    )
+
+
+def _slurm_options(args: argparse.Namespace) -> SlurmOptions | None:
+    """The Slurm options of a command's flags (None: run locally); Slurm flags without
+    --executor slurm are refused rather than ignored."""
+    if getattr(args, "executor", "local") != "slurm":
+        given = [
+            flag
+            for flag, value in (
+                ("--partition", getattr(args, "partition", None)),
+                ("--time", getattr(args, "time", None)),
+                ("--account", getattr(args, "account", None)),
+                ("--sbatch-option", getattr(args, "sbatch_option", None)),
+            )
+            if value
+        ]
+        if given:
+            raise UsageError(f"{', '.join(given)} only apply with --executor slurm")
+        return None
+    from .run.slurm import SlurmOptions
+
+    return SlurmOptions(
+        partition=args.partition,
+        time=args.time,
+        account=args.account,
+        extra=tuple(args.sbatch_option),
+    )
+
+
 def _add_run(p: argparse.ArgumentParser, runs: bool = True) -> None:
     """The flags of `run`; `render` takes those that shape the case (runs=False)."""
     src = p.add_mutually_exclusive_group()
@@ -121,6 +172,7 @@ def _add_run(p: argparse.ArgumentParser, runs: bool = True) -> None:
     p.add_argument("--force", action="store_true", help="replace an existing run folder")
     _add_np(p)
     if runs:
+        _add_executor(p)
         p.add_argument("--quiet", action="store_true", help="no progress display")
         p.add_argument(
             "--watchdog",
@@ -242,6 +294,7 @@ def _add_validate(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--force", action="store_true", help="replace an existing output folder")
     _add_np(p)
+    _add_executor(p)
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.add_argument("--watchdog", type=_positive, default=300.0, metavar="S")
 
@@ -290,6 +343,7 @@ def _add_sweep(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--force", action="store_true", help="replace an existing output folder")
     _add_np(p)
+    _add_executor(p)
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.add_argument("--watchdog", type=_positive, default=300.0, metavar="S")
 
@@ -669,8 +723,9 @@ def main(argv: list[str] | None = None) -> int:
 
             return doctor.main()
         from .case.render import ranks
+        from .run.pipeline import executor
 
-        with ranks(getattr(args, "np", None)):
+        with ranks(getattr(args, "np", None)), executor(_slurm_options(args)):
             return COMMANDS[args.command](args)
     except HarnessError as exc:
         print(f"harness: error: {exc}", file=sys.stderr)

@@ -56,7 +56,7 @@ MPPIC_GCI_TARGET = {"bank_height_mean": 0.10, "bank_area": 0.10}
 #: Paper runs for the reproduction table (Re 10, 100, 1000).
 PAPER_RUN: dict[str, dict[str, Any]] = {
     "full": {"end_time": 4.0, "cells": (100, 25)},
-    "quick": {"end_time": 2.0, "cells": (100, 25)},
+    "quick": {"end_time": 2.0, "cells": (60, 15)},
 }
 
 

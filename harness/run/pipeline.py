@@ -8,9 +8,10 @@ import copy
 import os
 import threading
 import time
-from collections.abc import Callable, Hashable, Mapping
+from collections.abc import Callable, Hashable, Iterator, Mapping
 from concurrent.futures import ThreadPoolExecutor
-from contextlib import nullcontext
+from contextlib import contextmanager, nullcontext
+from contextvars import ContextVar
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TypeVar
@@ -31,6 +32,7 @@ from ..results.store import write_results
 from ..toolchain import Toolchain
 from .progress import ProgressDisplay
 from .runner import Progress, RunResult, case_ranks, run_case
+from .slurm import SlurmOptions, require_slurm, run_case_slurm
 
 K = TypeVar("K", bound=Hashable)
 
@@ -111,6 +113,23 @@ class RunOutcome:
         return out
 
 
+#: Where the cases of a command run: None locally, else as Slurm jobs with these options
+#: (set for a whole command by `executor()`, as `render.ranks()` sets the ranks).
+EXECUTOR: ContextVar[SlurmOptions | None] = ContextVar("EXECUTOR", default=None)
+
+
+@contextmanager
+def executor(options: SlurmOptions | None) -> Iterator[None]:
+    """Run every case inside as a Slurm job with options (None: locally)."""
+    if options is not None:
+        require_slurm()
+    token = EXECUTOR.set(options)
+    try:
+        yield
+    finally:
+        EXECUTOR.reset(token)
+
+
 def parallel_jobs(n: int, ranks: int = 1) -> int:
     """Solvers to run at once: one per core (a solver on several MPI ranks takes as many),
     at most n."""
@@ -126,14 +145,31 @@ def run_all(
     """Run each case's Allrun, as many at once as there are cores; never raises for a
     solver fault (each result says ok, failed or hung)."""
     cancel = threading.Event()
-    ranks = max((case_ranks(d, toolchain) for d in case_dirs.values()), default=1)
-    pool = ThreadPoolExecutor(max_workers=parallel_jobs(len(case_dirs), ranks))
-    futures = {
-        k: pool.submit(
-            run_case, d, watchdog=watchdog, on_progress=progress, toolchain=toolchain, cancel=cancel
+    ranks = {k: case_ranks(d, toolchain) for k, d in case_dirs.items()}
+    slurm = EXECUTOR.get()
+    if slurm is None:
+        workers = parallel_jobs(len(case_dirs), max(ranks.values(), default=1))
+    else:
+        # every case is a job at once: the scheduler queues them
+        workers = max(len(case_dirs), 1)
+    pool = ThreadPoolExecutor(max_workers=workers)
+
+    def one(k: K, d: Path) -> RunResult:
+        if slurm is None:
+            return run_case(
+                d, watchdog=watchdog, on_progress=progress, toolchain=toolchain, cancel=cancel
+            )
+        return run_case_slurm(
+            d,
+            options=slurm,
+            watchdog=watchdog,
+            on_progress=progress,
+            toolchain=toolchain,
+            cancel=cancel,
+            ranks=ranks[k],
         )
-        for k, d in case_dirs.items()
-    }
+
+    futures = {k: pool.submit(one, k, d) for k, d in case_dirs.items()}
     try:
         return {k: f.result() for k, f in futures.items()}
     except KeyboardInterrupt:

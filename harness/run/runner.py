@@ -126,6 +126,54 @@ def _activity(case_dir: Path) -> int:
     return sum(p.stat().st_size for p in case_dir.glob("log.*") if p.is_file())
 
 
+class LogFollower:
+    """Progress of a running case from its logs: the solver's last `Time =` line, read in
+    whole lines as the log grows, and how long no log of the case has grown (the
+    watchdog's measure). Local and Slurm runs follow a case the same way."""
+
+    def __init__(
+        self,
+        case_dir: Path,
+        solver: str,
+        end_time: float,
+        name: str,
+        start: float,
+        on_progress: Callable[[Progress], None] | None,
+    ) -> None:
+        self.case_dir, self.solver, self.end_time, self.name = case_dir, solver, end_time, name
+        self.start, self.on_progress = start, on_progress
+        self.log = case_dir / f"log.{solver}"
+        self.offset = 0
+        self.sim_time = 0.0
+        self.last_activity = -1
+        self.last_change = start
+
+    def idle_for(self, now: float) -> float:
+        """Seconds since any log of the case last grew."""
+        activity = _activity(self.case_dir)
+        if activity != self.last_activity:
+            self.last_activity, self.last_change = activity, now
+        return now - self.last_change
+
+    def read(self, now: float) -> None:
+        size = self.log.stat().st_size if self.log.is_file() else 0
+        if size <= self.offset:
+            return
+        with open(self.log, "rb") as fh:
+            fh.seek(self.offset)
+            chunk = fh.read()
+        # Only whole lines: keep a partial last line for the next read.
+        cut = chunk.rfind(b"\n") + 1
+        self.offset += cut
+        times = _TIME_LINE.findall(chunk[:cut])
+        if times:
+            self.sim_time = float(times[-1])
+            if self.on_progress:
+                self.on_progress(
+                    Progress(self.name, self.solver, self.sim_time, self.end_time, now - self.start)
+                )
+
+
 def run_case(
     case_dir: Path,
     *,
@@ -158,42 +206,25 @@ def run_case(
             stderr=subprocess.STDOUT,
             start_new_session=True,
         )
-    last_change = start
-    last_activity = -1
-    offset = 0
-    sim_time = 0.0
+    follow = LogFollower(case_dir, solver, end_time, name, start, on_progress)
     status = None
     while proc.poll() is None:
         time.sleep(poll)
         now = time.monotonic()
         # The watchdog watches every step of Allrun (blockMesh, setFields, the solver).
-        activity = _activity(case_dir)
-        if activity != last_activity:
-            last_activity, last_change = activity, now
-        elif now - last_change > watchdog:
+        if follow.idle_for(now) > watchdog:
             os.killpg(proc.pid, signal.SIGKILL)
             proc.wait()
             status = "hung"
             break
-        size = log.stat().st_size if log.is_file() else 0
-        if size > offset:
-            with open(log, "rb") as fh:
-                fh.seek(offset)
-                chunk = fh.read()
-            # Only whole lines: keep a partial last line for the next read.
-            cut = chunk.rfind(b"\n") + 1
-            offset += cut
-            times = _TIME_LINE.findall(chunk[:cut])
-            if times:
-                sim_time = float(times[-1])
-                if on_progress:
-                    on_progress(Progress(name, solver, sim_time, end_time, now - start))
+        follow.read(now)
         if cancel is not None and cancel.is_set():
             os.killpg(proc.pid, signal.SIGKILL)
             proc.wait()
             status = "cancelled"
             break
     elapsed = time.monotonic() - start
+    sim_time = follow.sim_time
 
     if status == "cancelled":
         return RunResult(

@@ -1,0 +1,228 @@
+"""The Slurm executor: its options and script without a cluster, then through a real
+single-node Slurm (`make slurm`, started here): a sweep with the same results as a local
+one, a failing job, a cancelled job, a job re-attached after the harness lost it."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from harness.case.case import paper_case
+from harness.case.render import render_case
+from harness.cli import main
+from harness.errors import HarnessError
+from harness.run import slurm
+from harness.run.slurm import SlurmOptions
+from harness.toolchain import Toolchain
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+# -- without a cluster ------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "kwargs, words",
+    [
+        ({"partition": "a b"}, "--partition"),
+        ({"partition": "x;rm -rf /"}, "--partition"),
+        ({"account": "$(id)"}, "--account"),
+        ({"time": "two hours"}, "--time"),
+        ({"time": "1:2:3:4"}, "--time"),
+        ({"extra": ("--qos=long; reboot",)}, "--sbatch-option"),
+        ({"extra": ("-p x",)}, "--sbatch-option"),
+        ({"extra": ("--output=/etc/x",)}, "sets --output itself"),
+        ({"extra": ("--ntasks=8",)}, "sets --ntasks itself"),
+    ],
+)
+def test_options_refuse_what_could_reach_the_script(kwargs, words):
+    with pytest.raises(HarnessError, match=words.replace("-", r"\-")):
+        SlurmOptions(**kwargs)
+
+
+def test_script_has_standard_sbatch_lines_and_runs_allrun(tmp_path):
+    case_dir = tmp_path / "run" / "mppic"
+    case_dir.mkdir(parents=True)
+    options = SlurmOptions(
+        partition="short", time="1-02:00:00", account="frac", extra=("--qos=long", "--exclusive")
+    )
+    text = slurm.write_script(case_dir, options, ranks=4).read_text().splitlines()
+    assert text[0] == "#!/bin/sh"
+    assert [line for line in text if line.startswith("#SBATCH")] == [
+        "#SBATCH --job-name=run-mppic",
+        "#SBATCH --output=log.Allrun",
+        "#SBATCH --ntasks=4",
+        "#SBATCH --partition=short",
+        "#SBATCH --time=1-02:00:00",
+        "#SBATCH --account=frac",
+        "#SBATCH --qos=long",
+        "#SBATCH --exclusive",
+    ]
+    assert text[-1] == "exec ./Allrun"
+    assert (case_dir / "sbatch.sh").stat().st_mode & 0o111
+
+
+@pytest.mark.parametrize(
+    "state, status",
+    [
+        ("COMPLETED", "ok"),
+        ("FAILED", "failed"),
+        ("TIMEOUT", "failed"),
+        ("OUT_OF_MEMORY", "failed"),
+        ("NODE_FAIL", "failed"),
+        ("CANCELLED", "cancelled"),
+    ],
+)
+def test_finished_states_map_to_run_statuses(state, status):
+    assert slurm.FINISHED[state] == status
+    assert "PENDING" in slurm.WAITING and "RUNNING" not in slurm.FINISHED
+
+
+def test_slurm_flags_without_the_slurm_executor_are_refused(capsys):
+    code = main(["run", "--partition", "short", "--quiet", "--out", "/tmp/never-made"])
+    assert code == 2
+    assert "--partition only apply with --executor slurm" in capsys.readouterr().err
+    assert not Path("/tmp/never-made").exists()
+
+
+# -- through a real Slurm ---------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    """`make slurm`: installs and starts a single-node Slurm (idempotent)."""
+    done = subprocess.run(
+        ["bash", str(REPO / "scripts" / "slurm.sh"), "start"],
+        capture_output=True,
+        text=True,
+        timeout=900,
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
+    return True
+
+
+def _sweep(out: Path, *extra: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "harness",
+            "sweep",
+            "--re",
+            "10,1000",
+            "--end-time",
+            "0.5",
+            "--cells",
+            "40",
+            "10",
+            # the crossover's uncertainty given: no grid study (the acceptance command's
+            # sweep runs one too; its cases go through the same executor)
+            "--uncertainty",
+            "0.1",
+            "--quiet",
+            "--out",
+            str(out),
+            *extra,
+        ],
+        capture_output=True,
+        text=True,
+        timeout=900,
+    )
+
+
+def test_a_sweep_through_slurm_matches_the_local_sweep(cluster, tmp_path):
+    local = _sweep(tmp_path / "local")
+    assert local.returncode == 0, local.stdout + local.stderr
+    on_slurm = _sweep(tmp_path / "slurm", "--executor", "slurm", "--time", "10")
+    assert on_slurm.returncode == 0, on_slurm.stdout + on_slurm.stderr
+    a = pd.read_csv(tmp_path / "local" / "sweep.csv")
+    b = pd.read_csv(tmp_path / "slurm" / "sweep.csv")
+    assert list(a.columns) == list(b.columns) and list(a.reynolds) == list(b.reynolds)
+    numeric = a.select_dtypes("number").columns
+    # the same solvers on the same cases: the same numbers (MP-PIC's seed is the case's)
+    assert np.allclose(a[numeric], b[numeric], rtol=1e-9, atol=0, equal_nan=True)
+    assert (
+        json.loads((tmp_path / "slurm" / "sweep.json").read_text())["crossover"]
+        == (json.loads((tmp_path / "local" / "sweep.json").read_text())["crossover"])
+    )
+    # every case ran as a job of its own, with its script next to Allrun
+    jobs = sorted((tmp_path / "slurm").glob("re-*/*/" + slurm.JOB_FILE))
+    assert len(jobs) == 4
+    for job_file in jobs:
+        state, code = slurm.job_state(job_file.read_text().strip())
+        assert (state, code) == ("COMPLETED", "0:0")
+        assert (job_file.parent / "sbatch.sh").is_file()
+
+
+def _rendered(tmp_path: Path, method: str, **params: float) -> Path:
+    case = paper_case(1000)
+    case.set("cellsX", 20)
+    case.set("cellsY", 5)
+    for key, value in params.items():
+        case.set(key, value)
+    case.set("writeInterval", min(float(case.value("endTime")), 0.5))
+    return render_case(case, method, tmp_path / "run" / method)
+
+
+def test_a_failing_job_is_failed_with_the_solvers_error(cluster, tmp_path):
+    case_dir = _rendered(tmp_path, "concentration", endTime=0.05)
+    field = case_dir / "0.orig" / "C"
+    good = field.read_text()
+    field.write_text("this is not a field\n")
+    r = slurm.run_case_slurm(case_dir, options=SlurmOptions(poll=0.2))
+    assert r.status == "failed"
+    assert "FAILED" in r.message
+    assert any("FOAM FATAL" in line for line in r.log_tail), r.log_tail
+    failed_job = (case_dir / slurm.JOB_FILE).read_text()
+    # fixed and rerun: a new job runs the case (not the old job's state read back)
+    field.write_text(good)
+    subprocess.run(["./Allclean"], cwd=case_dir, check=True)
+    r = slurm.run_case_slurm(case_dir, options=SlurmOptions(poll=0.2))
+    assert r.status == "ok", r.message
+    assert (case_dir / slurm.JOB_FILE).read_text() != failed_job
+    assert (case_dir / "0.05" / "C").is_file()
+
+
+def test_a_cancelled_sweep_scancels_its_job(cluster, tmp_path):
+    case_dir = _rendered(tmp_path, "concentration", endTime=500.0)
+    cancel = threading.Event()
+    result = {}
+    runner = threading.Thread(
+        target=lambda: result.update(
+            r=slurm.run_case_slurm(case_dir, options=SlurmOptions(poll=0.2), cancel=cancel)
+        )
+    )
+    runner.start()
+    deadline = time.monotonic() + 120
+    while not (case_dir / "log.concentrationTransportFoam").is_file():
+        assert time.monotonic() < deadline, "the job never started"
+        time.sleep(0.2)
+    job = (case_dir / slurm.JOB_FILE).read_text().strip()
+    cancel.set()
+    runner.join(60)
+    assert result["r"].status == "cancelled" and job in result["r"].message
+    for _ in range(50):
+        state, _code = slurm.job_state(job)
+        if state in slurm.FINISHED:
+            break
+        time.sleep(0.2)
+    assert state == "CANCELLED"
+
+
+def test_a_job_cancelled_outside_the_harness_is_reported_cancelled(cluster, tmp_path):
+    case_dir = _rendered(tmp_path, "concentration", endTime=500.0)
+    (case_dir / "sbatch.sh").unlink(missing_ok=True)
+    slurm.write_script(case_dir, SlurmOptions(), ranks=1)
+    job = slurm.submit(case_dir, Toolchain.locate())
+    subprocess.run(["scancel", job], check=True)
+    # re-attached through the job file, as a resumed sweep does
+    r = slurm.run_case_slurm(case_dir, options=SlurmOptions(poll=0.2), attach=True)
+    assert r.status == "cancelled" and "scancel" in r.message
