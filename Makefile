@@ -6,7 +6,7 @@
 BUILD ?= $(CURDIR)/build
 VENV  := $(CURDIR)/.venv
 # every core (pytest-xdist); PYTEST_ARGS= runs the suite in one process
-PYTEST_ARGS ?= -n auto
+PYTEST_ARGS ?= -n auto --dist worksteal --durations=15
 
 .PHONY: setup system openfoam-source solvers venv run test lint clean slurm slurm-stop
 

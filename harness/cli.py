@@ -84,6 +84,14 @@ def _add_executor(p: argparse.ArgumentParser) -> None:
         help="local: one solver per core on this machine (default); slurm: each case a "
         "Slurm job (sbatch.sh next to its Allrun), the harness waits for them",
     )
+    g.add_argument(
+        "--resume",
+        type=Path,
+        metavar="RUN_DIR",
+        help="go on with an interrupted command's output folder (give the same command, "
+        "--resume instead of --out): finished cases are read back, Slurm jobs still known "
+        "are waited for again, the rest run again",
+    )
     g.add_argument("--partition", metavar="NAME", help="Slurm partition (default: the cluster's)")
     g.add_argument(
         "--time", metavar="LIMIT", help="Slurm time limit of each job, e.g. 30, 2:00:00, 1-0"
@@ -123,6 +131,23 @@ def _slurm_options(args: argparse.Namespace) -> SlurmOptions | None:
         account=args.account,
         extra=tuple(args.sbatch_option),
     )
+
+
+def _resume_target(args: argparse.Namespace) -> bool:
+    """--resume DIR: the command writes into DIR again, keeping what it holds (refused with
+    --out or --force, and for a folder the harness did not make)."""
+    target = getattr(args, "resume", None)
+    if target is None:
+        return False
+    from .folders import existing, is_marked
+
+    if args.out is not None or getattr(args, "force", False):
+        raise UsageError("--resume RUN_DIR writes into RUN_DIR: leave out --out and --force")
+    folder = existing(target, "run folder")
+    if not is_marked(folder):
+        raise UsageError(f"--resume {folder}: not a folder the harness made")
+    args.out = folder
+    return True
 
 
 def _add_run(p: argparse.ArgumentParser, runs: bool = True) -> None:
@@ -723,9 +748,14 @@ def main(argv: list[str] | None = None) -> int:
 
             return doctor.main()
         from .case.render import ranks
+        from .folders import resuming
         from .run.pipeline import executor
 
-        with ranks(getattr(args, "np", None)), executor(_slurm_options(args)):
+        with (
+            ranks(getattr(args, "np", None)),
+            executor(_slurm_options(args)),
+            resuming(_resume_target(args)),
+        ):
             return COMMANDS[args.command](args)
     except HarnessError as exc:
         print(f"harness: error: {exc}", file=sys.stderr)

@@ -13,6 +13,9 @@ import json
 import os
 import shutil
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
 from pathlib import Path
 from typing import IO
 
@@ -24,6 +27,20 @@ MARKER = ".harness-run"
 LOCK = ".harness-lock"
 #: Locks held by this process, kept open until it exits.
 _held: dict[Path, IO[str]] = {}
+
+
+#: Inside `resuming()` (a command's --resume): claim() keeps a folder the harness made as it
+#: is, so that finished cases are read back instead of being run again.
+RESUMING: ContextVar[bool] = ContextVar("RESUMING", default=False)
+
+
+@contextmanager
+def resuming(on: bool = True) -> Iterator[None]:
+    token = RESUMING.set(on)
+    try:
+        yield
+    finally:
+        RESUMING.reset(token)
 
 
 def check_path(path: Path, what: str = "folder") -> Path:
@@ -116,6 +133,9 @@ def claim(
                 "the harness replaces only folders it made: choose another folder, or empty "
                 "or remove this one yourself"
             )
+        if RESUMING.get():
+            lock(path)
+            return path
         if not force:
             raise HarnessError(f"{what} {path} exists and is not empty; use --force to replace it")
         lock(path)

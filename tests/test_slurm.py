@@ -226,3 +226,71 @@ def test_a_job_cancelled_outside_the_harness_is_reported_cancelled(cluster, tmp_
     # re-attached through the job file, as a resumed sweep does
     r = slurm.run_case_slurm(case_dir, options=SlurmOptions(poll=0.2), attach=True)
     assert r.status == "cancelled" and "scancel" in r.message
+
+
+# -- resume -----------------------------------------------------------------------------------
+
+SMALL = ["--re", "1000", "--cells", "20", "5", "--end-time", "0.05", "--quiet"]
+
+
+def test_resume_reads_finished_cases_back_and_runs_the_rest(tmp_path):
+    out = tmp_path / "run"
+    assert main(["run", *SMALL, "--out", str(out)]) == 0
+    kept = out / "concentration" / "log.concentrationTransportFoam"
+    before = kept.stat().st_mtime_ns
+    # MP-PIC as if the harness had been killed mid-run: no outcome, a partial log
+    (out / "mppic" / ".harness-result.json").unlink()
+    (out / "mppic" / "log.fracturePICFoam").write_text("Time = 0.01\n")
+    assert main(["run", *SMALL, "--resume", str(out)]) == 0
+    assert kept.stat().st_mtime_ns == before, "a finished case was run again"
+    assert "End" in (out / "mppic" / "log.fracturePICFoam").read_text()
+    assert json.loads((out / "mppic" / ".harness-result.json").read_text())["status"] == "ok"
+    assert (out / "index.html").is_file()
+
+
+def test_resume_refuses_out_force_and_foreign_folders(tmp_path, capsys):
+    foreign = tmp_path / "mine"
+    foreign.mkdir()
+    (foreign / "notes.txt").write_text("keep me")
+    assert main(["run", *SMALL, "--resume", str(foreign)]) == 2
+    assert "not a folder the harness made" in capsys.readouterr().err
+    assert main(["run", *SMALL, "--resume", str(foreign), "--force"]) == 2
+    assert "leave out --out and --force" in capsys.readouterr().err
+    assert (foreign / "notes.txt").read_text() == "keep me"
+
+
+def test_a_killed_slurm_sweep_resumes_on_its_own_jobs(cluster, tmp_path):
+    out = tmp_path / "sw"
+    args = [
+        sys.executable,
+        "-m",
+        "harness",
+        "sweep",
+        "--re",
+        "10,1000",
+        "--end-time",
+        "2",
+        "--cells",
+        "40",
+        "10",
+        "--uncertainty",
+        "0.1",
+        "--quiet",
+        "--executor",
+        "slurm",
+    ]
+    first = subprocess.Popen([*args, "--out", str(out)])
+    deadline = time.monotonic() + 120
+    while len(list(out.glob("re-*/*/" + slurm.JOB_FILE))) < 4:
+        assert time.monotonic() < deadline and first.poll() is None, "the jobs were not submitted"
+        time.sleep(0.2)
+    first.kill()  # the harness dies; its jobs go on
+    first.wait()
+    jobs = {p: p.read_text() for p in out.glob("re-*/*/" + slurm.JOB_FILE)}
+    done = subprocess.run(
+        [*args, "--resume", str(out)], capture_output=True, text=True, timeout=900
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
+    # re-attached: the same four jobs, none submitted again
+    assert {p: p.read_text() for p in out.glob("re-*/*/" + slurm.JOB_FILE)} == jobs
+    assert len(pd.read_csv(out / "sweep.csv")) == 2

@@ -5,7 +5,9 @@ reruns of cases as they are on disk."""
 from __future__ import annotations
 
 import copy
+import json
 import os
+import shutil
 import threading
 import time
 from collections.abc import Callable, Hashable, Iterator, Mapping
@@ -23,7 +25,7 @@ from ..case.case import REPO_ROOT, Case
 from ..case.methods import KEYS, METHODS, Method
 from ..case.render import render_case
 from ..errors import HarnessError
-from ..folders import claim, existing, release
+from ..folders import RESUMING, claim, existing, release
 from ..report.run_report import build_report
 from ..results.casedata import load, method_of
 from ..results.ensemble import CI, Ensemble
@@ -32,7 +34,7 @@ from ..results.store import write_results
 from ..toolchain import Toolchain
 from .progress import ProgressDisplay
 from .runner import Progress, RunResult, case_ranks, run_case
-from .slurm import SlurmOptions, require_slurm, run_case_slurm
+from .slurm import JOB_FILE, SlurmOptions, require_slurm, run_case_slurm
 
 K = TypeVar("K", bound=Hashable)
 
@@ -130,6 +132,92 @@ def executor(options: SlurmOptions | None) -> Iterator[None]:
         EXECUTOR.reset(token)
 
 
+#: A finished case's outcome, kept in its folder: a resumed command reads it back.
+RESULT_FILE = ".harness-result.json"
+
+
+def save_result(result: RunResult) -> None:
+    record = {
+        "status": result.status,
+        "solver": result.solver,
+        "elapsed": result.elapsed,
+        "returncode": result.returncode,
+        "message": result.message,
+        "log_tail": result.log_tail,
+    }
+    (Path(result.case_dir) / RESULT_FILE).write_text(json.dumps(record, indent=1) + "\n")
+
+
+def stored_result(case_dir: Path) -> RunResult | None:
+    try:
+        record = json.loads((Path(case_dir) / RESULT_FILE).read_text())
+        return RunResult(
+            Path(case_dir),
+            str(record["solver"]),
+            str(record["status"]),
+            float(record["elapsed"]),
+            record["returncode"],
+            str(record["message"]),
+            [str(line) for line in record["log_tail"]],
+        )
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+
+
+def prepare_case(case: Case, method: str, dest: Path, toolchain: Toolchain | None = None) -> Path:
+    """Render case for method into dest; when resuming, a case already rendered there is
+    taken as it is on disk (a half-written one is rendered again)."""
+    dest = Path(dest)
+    if RESUMING.get():
+        if (dest / "system" / "controlDict").is_file() and (dest / "Allrun").is_file():
+            return dest
+        if dest.is_dir() and not dest.is_symlink():
+            shutil.rmtree(dest)  # inside a folder the harness made and claimed
+    return render_case(case, method, dest, toolchain)
+
+
+def run_one(
+    case_dir: Path,
+    toolchain: Toolchain,
+    watchdog: float,
+    progress: Callable[[Progress], None] | None = None,
+    cancel: threading.Event | None = None,
+    context: tuple[SlurmOptions | None, bool] | None = None,
+) -> RunResult:
+    """One case on the command's executor (local or Slurm). Resuming: a case that finished
+    is read back, a Slurm job still known is waited for again, anything else is cleaned
+    and run again. The outcome is kept in the case folder either way. `context` is
+    (executor, resuming) as the command set them, for a caller in a worker thread (a
+    thread does not see the command's context variables); None reads them here."""
+    slurm, resuming = context if context is not None else (EXECUTOR.get(), RESUMING.get())
+    stored = stored_result(case_dir) if resuming else None
+    if stored is not None and stored.ok:
+        return stored
+    attach = resuming and slurm is not None and stored is None and (case_dir / JOB_FILE).is_file()
+    if resuming and not attach and any(case_dir.glob("log.*")):
+        done = toolchain.run(["./Allclean"], cwd=case_dir)
+        if done.returncode != 0:
+            raise HarnessError(f"{case_dir}/Allclean failed: {done.stderr.strip()}")
+    if slurm is None:
+        result = run_case(
+            case_dir, watchdog=watchdog, on_progress=progress, toolchain=toolchain, cancel=cancel
+        )
+    else:
+        result = run_case_slurm(
+            case_dir,
+            options=slurm,
+            watchdog=watchdog,
+            on_progress=progress,
+            toolchain=toolchain,
+            cancel=cancel,
+            ranks=case_ranks(case_dir, toolchain),
+            attach=attach,
+        )
+    if result.status != "cancelled":
+        save_result(result)
+    return result
+
+
 def parallel_jobs(n: int, ranks: int = 1) -> int:
     """Solvers to run at once: one per core (a solver on several MPI ranks takes as many),
     at most n."""
@@ -145,29 +233,18 @@ def run_all(
     """Run each case's Allrun, as many at once as there are cores; never raises for a
     solver fault (each result says ok, failed or hung)."""
     cancel = threading.Event()
-    ranks = {k: case_ranks(d, toolchain) for k, d in case_dirs.items()}
-    slurm = EXECUTOR.get()
-    if slurm is None:
-        workers = parallel_jobs(len(case_dirs), max(ranks.values(), default=1))
+    if EXECUTOR.get() is None:
+        ranks = max((case_ranks(d, toolchain) for d in case_dirs.values()), default=1)
+        workers = parallel_jobs(len(case_dirs), ranks)
     else:
         # every case is a job at once: the scheduler queues them
         workers = max(len(case_dirs), 1)
     pool = ThreadPoolExecutor(max_workers=workers)
 
+    context = (EXECUTOR.get(), RESUMING.get())  # read here: worker threads do not see them
+
     def one(k: K, d: Path) -> RunResult:
-        if slurm is None:
-            return run_case(
-                d, watchdog=watchdog, on_progress=progress, toolchain=toolchain, cancel=cancel
-            )
-        return run_case_slurm(
-            d,
-            options=slurm,
-            watchdog=watchdog,
-            on_progress=progress,
-            toolchain=toolchain,
-            cancel=cancel,
-            ranks=ranks[k],
-        )
+        return run_one(d, toolchain, watchdog, progress, cancel, context)
 
     futures = {k: pool.submit(one, k, d) for k, d in case_dirs.items()}
     try:
@@ -276,7 +353,7 @@ def render(
     run_dir = claim(out or default_run_dir(case), force)
     try:
         return {
-            folder: render_case(member, m, run_dir / folder, toolchain)
+            folder: prepare_case(member, m, run_dir / folder, toolchain)
             for m in methods
             for folder, member in member_cases(case, m, seeds).items()
         }
@@ -302,7 +379,7 @@ def run(
     run_dir = claim(out or default_run_dir(case), force)
     try:
         case_dirs = {
-            folder: render_case(member, m, run_dir / folder, toolchain)
+            folder: prepare_case(member, m, run_dir / folder, toolchain)
             for m in methods
             for folder, member in member_cases(case, m, seeds).items()
         }
@@ -332,7 +409,7 @@ def run_batch(
         for folder, case in zip(folders, cases.values(), strict=True):
             for m in methods:
                 for name, member in member_cases(case, m, seeds).items():
-                    jobs[(folder.name, name)] = render_case(member, m, folder / name, toolchain)
+                    jobs[(folder.name, name)] = prepare_case(member, m, folder / name, toolchain)
         results = _run_with_display(jobs, toolchain, watchdog, quiet)
         return {
             key: analyse(

@@ -51,6 +51,9 @@ FINISHED = {
     "CANCELLED": "cancelled",
     "REVOKED": "cancelled",
 }
+#: Seconds a job may be unknown to squeue, sacct and scontrol (a restarting controller)
+#: before its case is failed.
+UNKNOWN_GRACE = 30.0
 WAITING = {"PENDING", "CONFIGURING", "REQUEUED", "RESV_DEL_HOLD", "SUSPENDED", "STOPPED"}
 _WHY = {
     "TIMEOUT": "the job reached its time limit (--time)",
@@ -228,13 +231,27 @@ def run_case_slurm(
     start = time.monotonic()
     follow = LogFollower(case_dir, solver, end_time, name, start, on_progress)
     state, code = "PENDING", ""
+    known = start  # when the cluster last knew the job (a controller restart hides it)
     while True:
         state, code = job_state(job)
         now = time.monotonic()
         if state in FINISHED:
             break
-        if state in WAITING:
-            follow.last_change = now  # queued: no log to watch yet
+        if state != "UNKNOWN":
+            known = now
+        elif now - known > UNKNOWN_GRACE:
+            return RunResult(
+                case_dir,
+                solver,
+                "failed",
+                now - start,
+                None,
+                f"job {job}: the cluster has not known this job for {UNKNOWN_GRACE:g} s "
+                "(purged, or another cluster's); run the case again",
+                tail(case_dir / "log.Allrun"),
+            )
+        if state in WAITING or state == "UNKNOWN":
+            follow.last_change = now  # queued (or not seen): no log to watch yet
         elif follow.idle_for(now) > watchdog:
             cancel_job(job)
             return RunResult(

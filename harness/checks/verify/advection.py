@@ -42,10 +42,10 @@ from typing import Any
 import numpy as np
 
 from ...case.case import Case
-from ...case.render import render_case
 from ...errors import HarnessError
 from ...results.fields import read_field, read_grid, time_names
-from ...run.runner import run_case
+from ...run.pipeline import prepare_case, run_one
+from ...toolchain import Toolchain
 from .core import CheckResult, base_case
 
 SCHEMES = ("WENO5", "vanLeer", "upwind")
@@ -137,8 +137,9 @@ def run_advection(
     X, Y = np.meshgrid(xc, xc)  # cell = ix + n iy
     c0 = profile(X, Y).ravel()
     case.initial_fields = {"C": c0, "Us": (VELOCITY, VELOCITY, 0.0)}
-    render_case(case, "concentration", case_dir)
-    result = run_case(case_dir, watchdog=watchdog)
+    toolchain = Toolchain.locate()
+    prepare_case(case, "concentration", case_dir, toolchain)
+    result = run_one(case_dir, toolchain, watchdog)
     if not result.ok:
         raise HarnessError(result.message + "\n" + "\n".join(result.log_tail))
     grid = read_grid(case_dir)

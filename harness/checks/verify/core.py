@@ -9,9 +9,9 @@ from pathlib import Path
 from typing import Any
 
 from ...case.case import REPO_ROOT, Case, paper_case
-from ...case.render import render_case
 from ...errors import HarnessError
-from ...run.runner import run_case
+from ...run.pipeline import prepare_case, run_one
+from ...toolchain import Toolchain
 
 
 @dataclass
@@ -80,8 +80,9 @@ def default_workdir(check: str, method: str) -> Path:
 def run_check_case(case: Case, method: str, workdir: Path, watchdog: float = 300.0) -> Path:
     """Render the case into workdir/<method> and run it; a solver fault raises."""
     case_dir = Path(workdir) / method
-    render_case(case, method, case_dir)
-    result = run_case(case_dir, watchdog=watchdog)
+    toolchain = Toolchain.locate()
+    prepare_case(case, method, case_dir, toolchain)
+    result = run_one(case_dir, toolchain, watchdog)
     if not result.ok:
         raise HarnessError(result.message + "\n" + "\n".join(result.log_tail))
     return case_dir
