@@ -125,12 +125,15 @@ def _slurm_options(args: argparse.Namespace) -> SlurmOptions | None:
         return None
     from .run.slurm import SlurmOptions
 
-    return SlurmOptions(
-        partition=args.partition,
-        time=args.time,
-        account=args.account,
-        extra=tuple(args.sbatch_option),
-    )
+    try:
+        return SlurmOptions(
+            partition=args.partition,
+            time=args.time,
+            account=args.account,
+            extra=tuple(args.sbatch_option),
+        )
+    except HarnessError as exc:
+        raise UsageError(str(exc)) from None
 
 
 def _resume_target(args: argparse.Namespace) -> bool:

@@ -93,6 +93,14 @@ def test_slurm_flags_without_the_slurm_executor_are_refused(capsys):
     assert not Path("/tmp/never-made").exists()
 
 
+def test_a_bad_slurm_flag_is_a_usage_error_before_anything_is_written(tmp_path, capsys):
+    out = tmp_path / "never"
+    code = main(["run", "--executor", "slurm", "--time", "1 hour", "--out", str(out)])
+    assert code == 2
+    assert "--time '1 hour'" in capsys.readouterr().err
+    assert not out.exists()
+
+
 # -- through a real Slurm ---------------------------------------------------------------------
 
 
@@ -294,3 +302,12 @@ def test_a_killed_slurm_sweep_resumes_on_its_own_jobs(cluster, tmp_path):
     # re-attached: the same four jobs, none submitted again
     assert {p: p.read_text() for p in out.glob("re-*/*/" + slurm.JOB_FILE)} == jobs
     assert len(pd.read_csv(out / "sweep.csv")) == 2
+
+
+def test_a_job_sbatch_refuses_fails_the_command_with_sbatchs_words(cluster, tmp_path, capsys):
+    out = tmp_path / "run"
+    args = ["run", *SMALL, "--executor", "slurm", "--partition", "nosuch", "--out", str(out)]
+    assert main(args) == 1
+    assert "invalid partition" in capsys.readouterr().err.lower()
+    assert (out / "concentration" / "Allrun").is_file(), "the rendered cases are kept"
+    assert not list(out.glob("*/" + slurm.JOB_FILE))

@@ -249,9 +249,10 @@ def run_all(
     futures = {k: pool.submit(one, k, d) for k, d in case_dirs.items()}
     try:
         return {k: f.result() for k, f in futures.items()}
-    except KeyboardInterrupt:
-        # Ctrl-C: stop every solver of the batch (each runs in its own session) and
-        # those not started yet; what is already written stays on disk.
+    except BaseException:
+        # Ctrl-C, or a case that could not be started (sbatch refused it): stop every
+        # solver or job of the batch (each runs in its own session) and those not started
+        # yet; what is already written stays on disk.
         cancel.set()
         for f in futures.values():
             f.cancel()
