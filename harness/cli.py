@@ -104,6 +104,14 @@ def _add_executor(p: argparse.ArgumentParser) -> None:
         metavar="--NAME[=VALUE]",
         help="any other sbatch option for each job (repeatable), e.g. --sbatch-option=--qos=long",
     )
+    g.add_argument(
+        "--setup-command",
+        action="append",
+        default=[],
+        metavar="COMMAND",
+        help="a command each job runs before ./Allrun (repeatable), e.g. "
+        "--setup-command 'module load openmpi'",
+    )
 
 
 def _slurm_options(args: argparse.Namespace) -> SlurmOptions | None:
@@ -117,6 +125,7 @@ def _slurm_options(args: argparse.Namespace) -> SlurmOptions | None:
                 ("--time", getattr(args, "time", None)),
                 ("--account", getattr(args, "account", None)),
                 ("--sbatch-option", getattr(args, "sbatch_option", None)),
+                ("--setup-command", getattr(args, "setup_command", None)),
             )
             if value
         ]
@@ -131,6 +140,7 @@ def _slurm_options(args: argparse.Namespace) -> SlurmOptions | None:
             time=args.time,
             account=args.account,
             extra=tuple(args.sbatch_option),
+            setup=tuple(args.setup_command),
         )
     except HarnessError as exc:
         raise UsageError(str(exc)) from None

@@ -30,6 +30,11 @@ stop_daemons() {
   return 1
 }
 
+# One start or stop at a time (the tests' workers may both ask for the cluster at once:
+# two apt-get installs or two daemon starts would collide)
+exec 9> /var/lock/harness-slurm.lock
+flock 9
+
 case "${1:-}" in
   stop)
     ours || { echo "slurm: $conf is not ours; not stopping anything"; exit 0; }

@@ -41,6 +41,10 @@ REPO = Path(__file__).resolve().parents[1]
         ({"extra": ("-p x",)}, "--sbatch-option"),
         ({"extra": ("--output=/etc/x",)}, "sets --output itself"),
         ({"extra": ("--ntasks=8",)}, "sets --ntasks itself"),
+        ({"setup": ("module load x; rm -rf ~",)}, "--setup-command"),
+        ({"setup": ("echo $HOME",)}, "--setup-command"),
+        ({"setup": ("cat > /etc/passwd",)}, "--setup-command"),
+        ({"setup": ("-rf",)}, "--setup-command"),
     ],
 )
 def test_options_refuse_what_could_reach_the_script(kwargs, words):
@@ -52,10 +56,14 @@ def test_script_has_standard_sbatch_lines_and_runs_allrun(tmp_path):
     case_dir = tmp_path / "run" / "mppic"
     case_dir.mkdir(parents=True)
     options = SlurmOptions(
-        partition="short", time="1-02:00:00", account="frac", extra=("--qos=long", "--exclusive")
+        partition="short",
+        time="1-02:00:00",
+        account="frac",
+        extra=("--qos=long", "--exclusive"),
+        setup=("module load openmpi/4.1", "source /opt/site/env.sh"),
     )
     text = slurm.write_script(case_dir, options, ranks=4).read_text().splitlines()
-    assert text[0] == "#!/bin/sh"
+    assert text[0] == "#!/bin/bash -l"  # setup commands: a login shell (`module`)
     assert [line for line in text if line.startswith("#SBATCH")] == [
         "#SBATCH --job-name=run-mppic",
         "#SBATCH --output=log.Allrun",
@@ -66,7 +74,11 @@ def test_script_has_standard_sbatch_lines_and_runs_allrun(tmp_path):
         "#SBATCH --qos=long",
         "#SBATCH --exclusive",
     ]
-    assert text[-1] == "exec ./Allrun"
+    assert text[-3:] == [
+        "module load openmpi/4.1 || exit 1",
+        "source /opt/site/env.sh || exit 1",
+        "exec ./Allrun",
+    ]
     assert (case_dir / "sbatch.sh").stat().st_mode & 0o111
 
 
@@ -117,39 +129,26 @@ def cluster():
     return True
 
 
+def _sweep_args(end_time: float = 0.5) -> list[str]:
+    """A two-Re sweep on 40 x 10 cells; the crossover's uncertainty given, so no grid
+    study (the acceptance command's sweep runs one too; its cases take the same path)."""
+    return [sys.executable, "-m", "harness", "sweep", "--re", "10,1000"] + [
+        "--end-time", str(end_time), "--cells", "40", "10", "--uncertainty", "0.1", "--quiet"
+    ]  # fmt: skip
+
+
 def _sweep(out: Path, *extra: str) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "harness",
-            "sweep",
-            "--re",
-            "10,1000",
-            "--end-time",
-            "0.5",
-            "--cells",
-            "40",
-            "10",
-            # the crossover's uncertainty given: no grid study (the acceptance command's
-            # sweep runs one too; its cases go through the same executor)
-            "--uncertainty",
-            "0.1",
-            "--quiet",
-            "--out",
-            str(out),
-            *extra,
-        ],
-        capture_output=True,
-        text=True,
-        timeout=900,
+        [*_sweep_args(), "--out", str(out), *extra], capture_output=True, text=True, timeout=900
     )
 
 
 def test_a_sweep_through_slurm_matches_the_local_sweep(cluster, tmp_path):
     local = _sweep(tmp_path / "local")
     assert local.returncode == 0, local.stdout + local.stderr
-    on_slurm = _sweep(tmp_path / "slurm", "--executor", "slurm", "--time", "10")
+    on_slurm = _sweep(
+        tmp_path / "slurm", "--executor", "slurm", "--time", "10", "--setup-command", "touch ran"
+    )
     assert on_slurm.returncode == 0, on_slurm.stdout + on_slurm.stderr
     a = pd.read_csv(tmp_path / "local" / "sweep.csv")
     b = pd.read_csv(tmp_path / "slurm" / "sweep.csv")
@@ -168,6 +167,7 @@ def test_a_sweep_through_slurm_matches_the_local_sweep(cluster, tmp_path):
         state, code = slurm.job_state(job_file.read_text().strip())
         assert (state, code) == ("COMPLETED", "0:0")
         assert (job_file.parent / "sbatch.sh").is_file()
+        assert (job_file.parent / "ran").is_file(), "the setup command ran in the job"
 
 
 def _rendered(tmp_path: Path, method: str, **params: float) -> Path:
@@ -269,24 +269,7 @@ def test_resume_refuses_out_force_and_foreign_folders(tmp_path, capsys):
 
 def test_a_killed_slurm_sweep_resumes_on_its_own_jobs(cluster, tmp_path):
     out = tmp_path / "sw"
-    args = [
-        sys.executable,
-        "-m",
-        "harness",
-        "sweep",
-        "--re",
-        "10,1000",
-        "--end-time",
-        "2",
-        "--cells",
-        "40",
-        "10",
-        "--uncertainty",
-        "0.1",
-        "--quiet",
-        "--executor",
-        "slurm",
-    ]
+    args = [*_sweep_args(end_time=2.0), "--executor", "slurm"]
     first = subprocess.Popen([*args, "--out", str(out)])
     deadline = time.monotonic() + 120
     while len(list(out.glob("re-*/*/" + slurm.JOB_FILE))) < 4:

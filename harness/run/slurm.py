@@ -34,6 +34,8 @@ SCRIPT = "sbatch.sh"
 _NAME = re.compile(r"^[A-Za-z0-9_.+-]{1,64}$")
 # [days-]hours:minutes:seconds, minutes[:seconds], days-hours[:minutes]
 _TIME = re.compile(r"^(\d+-)?\d+(:\d{1,2}){0,2}$")
+# a plain command with arguments: no shell operators, quotes, expansions or redirections
+_SETUP = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_./:=+,@% -]*$")
 _OPTION = re.compile(r"^--[a-z][a-z0-9-]*(=[A-Za-z0-9_.,:=/@%+-]+)?$")
 #: Options the harness sets itself: an extra option may not change them.
 _OWN = {"--job-name", "--output", "--error", "--chdir", "--ntasks", "--parsable", "--wrap"}
@@ -75,6 +77,8 @@ class SlurmOptions:
     time: str | None = None
     account: str | None = None
     extra: tuple[str, ...] = field(default_factory=tuple)
+    #: Commands the job runs before ./Allrun (module loads, an environment script)
+    setup: tuple[str, ...] = field(default_factory=tuple)
     poll: float = 1.0
 
     def __post_init__(self) -> None:
@@ -98,6 +102,14 @@ class SlurmOptions:
             if option.split("=", 1)[0] in _OWN:
                 raise HarnessError(
                     f"--sbatch-option {option!r}: the harness sets {option.split('=', 1)[0]} itself"
+                )
+
+        for command in self.setup:
+            if not _SETUP.match(command) or len(command) > 500:
+                raise HarnessError(
+                    f"--setup-command {command!r}: one plain command with arguments "
+                    "(letters, digits, spaces and _./:=+,@%-; no ; & | $ quotes or "
+                    "redirections), e.g. 'module load openmpi'"
                 )
 
     def lines(self, job_name: str, ranks: int) -> list[str]:
@@ -124,11 +136,13 @@ def write_script(case_dir: Path, options: SlurmOptions, ranks: int) -> Path:
     """case_dir/sbatch.sh: the #SBATCH lines and ./Allrun (which runs mpirun itself)."""
     name = re.sub(r"[^A-Za-z0-9_.+-]", "_", f"{case_dir.parent.name}-{case_dir.name}")[:64]
     body = [
-        "#!/bin/sh",
+        # a login shell where setup commands run: `module` is defined by the profile
+        "#!/bin/bash -l" if options.setup else "#!/bin/sh",
         "# The harness submits this case as a Slurm job with this script; resubmit it by hand",
         "# with `sbatch sbatch.sh` from this folder (./Allclean first to start over).",
         *(f"#SBATCH {line}" for line in options.lines(name, ranks)),
         'cd "${SLURM_SUBMIT_DIR:-.}" || exit 1',
+        *(f"{command} || exit 1" for command in options.setup),
         "exec ./Allrun",
         "",
     ]
