@@ -191,11 +191,42 @@ def _first_state(text: str) -> tuple[str, str] | None:
     return None
 
 
+class _Queue:
+    """This user's queued and running jobs, from one `squeue` call shared by every case's
+    thread and refreshed at most once a second: a sweep of many jobs asks the controller
+    once, not once per job (sites throttle clients that poll per job)."""
+
+    def __init__(self) -> None:
+        self._lock = threading.Lock()
+        self._when = -1e9
+        self._states: dict[str, str] | None = None
+
+    def state(self, job: str) -> str | None:
+        with self._lock:
+            now = time.monotonic()
+            if now - self._when >= 1.0:
+                listed = _command(["squeue", "--me", "-h", "-o", "%i|%T"])
+                self._states = (
+                    dict(line.split("|", 1) for line in listed.stdout.split() if "|" in line)
+                    if listed.returncode == 0
+                    else None  # the controller did not answer: ask per job below
+                )
+                self._when = now
+            return None if self._states is None else self._states.get(job)
+
+    def forget(self) -> None:
+        with self._lock:
+            self._when = -1e9
+
+
+_QUEUE = _Queue()
+
+
 def job_state(job: str) -> tuple[str, str]:
     """(state, exit code "N:signal" or "") of a job, from wherever the cluster keeps it."""
-    queued = _command(["squeue", "-h", "-j", job, "-o", "%T"])
-    if queued.returncode == 0 and queued.stdout.strip():
-        return queued.stdout.split()[0], ""
+    queued = _QUEUE.state(job)
+    if queued is not None:
+        return queued, ""
     fields = ["-n", "-P", "-o", "State,ExitCode", "-j", job]
     for args in (["sacct", "-X", *fields], ["sacct", "--completion", *fields]):
         done = _command(args)
@@ -242,6 +273,7 @@ def run_case_slurm(
     else:
         write_script(case_dir, options, ranks)
         job = submit(case_dir, toolchain)  # replaces an earlier run's job id
+        _QUEUE.forget()  # the last snapshot predates this job
     start = time.monotonic()
     follow = LogFollower(case_dir, solver, end_time, name, start, on_progress)
     state, code = "PENDING", ""
