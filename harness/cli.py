@@ -92,6 +92,13 @@ def _add_executor(p: argparse.ArgumentParser) -> None:
         "--resume instead of --out): finished cases are read back, Slurm jobs still known "
         "are waited for again, the rest run again",
     )
+    g.add_argument(
+        "--slurm-config",
+        type=Path,
+        metavar="FILE",
+        help="a TOML file with a [slurm] table (partition, time, account, sbatch_options, "
+        "setup_commands); the flags below override its values, their lists add to its lists",
+    )
     g.add_argument("--partition", metavar="NAME", help="Slurm partition (default: the cluster's)")
     g.add_argument(
         "--time", metavar="LIMIT", help="Slurm time limit of each job, e.g. 30, 2:00:00, 1-0"
@@ -126,21 +133,23 @@ def _slurm_options(args: argparse.Namespace) -> SlurmOptions | None:
                 ("--account", getattr(args, "account", None)),
                 ("--sbatch-option", getattr(args, "sbatch_option", None)),
                 ("--setup-command", getattr(args, "setup_command", None)),
+                ("--slurm-config", getattr(args, "slurm_config", None)),
             )
             if value
         ]
         if given:
             raise UsageError(f"{', '.join(given)} only apply with --executor slurm")
         return None
-    from .run.slurm import SlurmOptions
+    from .run.slurm import SlurmOptions, config_options
 
     try:
+        base = config_options(args.slurm_config) if args.slurm_config else SlurmOptions()
         return SlurmOptions(
-            partition=args.partition,
-            time=args.time,
-            account=args.account,
-            extra=tuple(args.sbatch_option),
-            setup=tuple(args.setup_command),
+            partition=args.partition or base.partition,
+            time=args.time or base.time,
+            account=args.account or base.account,
+            extra=(*base.extra, *args.sbatch_option),
+            setup=(*base.setup, *args.setup_command),
         )
     except HarnessError as exc:
         raise UsageError(str(exc)) from None

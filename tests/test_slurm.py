@@ -105,6 +105,54 @@ def test_slurm_flags_without_the_slurm_executor_are_refused(capsys):
     assert not Path("/tmp/never-made").exists()
 
 
+def _options(*argv: str) -> SlurmOptions | None:
+    from harness.cli import _slurm_options, build_parser
+
+    args, _extra = build_parser().parse_known_args(["run", *argv])
+    return _slurm_options(args)
+
+
+def test_a_config_file_sets_the_options_and_flags_override_or_add(tmp_path):
+    config = tmp_path / "site.toml"
+    config.write_text(
+        "[slurm]\n"
+        'partition = "short"\n'
+        'time = "2:00:00"\n'
+        'account = "frac"\n'
+        'sbatch_options = ["--qos=long"]\n'
+        'setup_commands = ["module load openmpi"]\n'
+    )
+    flags = ["--time", "30", "--sbatch-option=--exclusive", "--setup-command", "module load fftw"]
+    options = _options("--executor", "slurm", "--slurm-config", str(config), *flags)
+    assert options == SlurmOptions(
+        partition="short",
+        time="30",
+        account="frac",
+        extra=("--qos=long", "--exclusive"),
+        setup=("module load openmpi", "module load fftw"),
+    )
+
+
+@pytest.mark.parametrize(
+    "text, words",
+    [
+        ('[slurm]\nqueue = "short"\n', "unknown key 'queue' in [slurm]; allowed: partition"),
+        ("[slurm]\ntime = 30\n", "time must be a string"),
+        ('[slurm]\nsbatch_options = "--qos=long"\n', "sbatch_options must be a list"),
+        ('[slurm]\npartition = "a;b"\n', "--partition 'a;b'"),
+        ('[slurm]\nsetup_commands = ["echo $HOME"]\n', "--setup-command"),
+        ('partition = "short"\n', "one table, [slurm]"),
+        ("[slurm\n", "not valid TOML"),
+    ],
+)
+def test_a_bad_config_file_is_refused_naming_the_key(tmp_path, text, words):
+    config = tmp_path / "site.toml"
+    config.write_text(text)
+    with pytest.raises(HarnessError) as err:
+        _options("--executor", "slurm", "--slurm-config", str(config))
+    assert words in str(err.value) and str(config) in str(err.value)
+
+
 def test_a_bad_slurm_flag_is_a_usage_error_before_anything_is_written(tmp_path, capsys):
     out = tmp_path / "never"
     code = main(["run", "--executor", "slurm", "--time", "1 hour", "--out", str(out)])
@@ -294,3 +342,14 @@ def test_a_job_sbatch_refuses_fails_the_command_with_sbatchs_words(cluster, tmp_
     assert "invalid partition" in capsys.readouterr().err.lower()
     assert (out / "concentration" / "Allrun").is_file(), "the rendered cases are kept"
     assert not list(out.glob("*/" + slurm.JOB_FILE))
+
+
+def test_np_runs_mpirun_inside_the_jobs_allocation(cluster, tmp_path):
+    out = tmp_path / "run"
+    args = ["run", *SMALL, "--method", "concentration", "--np", "2", "--executor", "slurm"]
+    assert main([*args, "--out", str(out)]) == 0
+    case_dir = out / "concentration"
+    assert "#SBATCH --ntasks=2" in (case_dir / "sbatch.sh").read_text().splitlines()
+    assert "with 2 ranks" in (case_dir / "log.Allrun").read_text()
+    assert (case_dir / "processor1").is_dir()
+    assert slurm.job_state((case_dir / slurm.JOB_FILE).read_text().strip()) == ("COMPLETED", "0:0")

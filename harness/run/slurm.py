@@ -19,9 +19,11 @@ import shutil
 import subprocess
 import threading
 import time
+import tomllib
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from ..errors import HarnessError
 from ..toolchain import Toolchain
@@ -121,6 +123,59 @@ class SlurmOptions:
         if self.account:
             lines.append(f"--account={self.account}")
         return lines + list(self.extra)
+
+
+#: The keys of a Slurm config file's [slurm] table: key -> (SlurmOptions field, a list).
+CONFIG_KEYS = {
+    "partition": ("partition", False),
+    "time": ("time", False),
+    "account": ("account", False),
+    "sbatch_options": ("extra", True),
+    "setup_commands": ("setup", True),
+}
+
+
+def config_options(path: Path) -> SlurmOptions:
+    """The [slurm] table of a config file (TOML), checked as the flags are: a site's
+    partition, account, modules once, instead of flags on every command. For example
+
+        [slurm]
+        partition = "short"
+        time = "2:00:00"
+        sbatch_options = ["--qos=long"]
+        setup_commands = ["module load openmpi"]
+    """
+    path = Path(path)
+    try:
+        data = tomllib.loads(path.read_text())
+    except OSError as exc:
+        raise HarnessError(f"Slurm config {path}: {exc.strerror or exc}") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise HarnessError(f"Slurm config {path}: not valid TOML ({exc})") from None
+    extra = sorted(set(data) - {"slurm"})
+    table = data.get("slurm")
+    if extra or not isinstance(table, dict):
+        raise HarnessError(f"Slurm config {path}: one table, [slurm], and nothing else")
+    values: dict[str, Any] = {}
+    for key, value in table.items():
+        if key not in CONFIG_KEYS:
+            raise HarnessError(
+                f"Slurm config {path}: unknown key {key!r} in [slurm]; allowed: "
+                + ", ".join(CONFIG_KEYS)
+            )
+        name, is_list = CONFIG_KEYS[key]
+        if is_list:
+            if not (isinstance(value, list) and all(isinstance(v, str) for v in value)):
+                raise HarnessError(f"Slurm config {path}: {key} must be a list of strings")
+            values[name] = tuple(value)
+        else:
+            if not isinstance(value, str):
+                raise HarnessError(f"Slurm config {path}: {key} must be a string")
+            values[name] = value
+    try:
+        return SlurmOptions(**values)
+    except HarnessError as exc:
+        raise HarnessError(f"Slurm config {path}: {exc}") from None
 
 
 def require_slurm() -> None:
