@@ -13,6 +13,16 @@ marker="# written by proppant-harness scripts/slurm.sh"
 state=/var/spool/slurm-harness
 logs=/var/log/slurm-harness
 
+# running NAME...: is one of them alive (a killed daemon can stay a zombie here, since PID 1
+# of a container may not reap it: pgrep alone would count it)
+running() {
+  local pid
+  for pid in $(pgrep -x "$(IFS='|'; echo "$*")"); do
+    [ "$(awk '{ print $3 }' "/proc/$pid/stat" 2> /dev/null)" = Z ] || return 0
+  done
+  return 1
+}
+
 ours() { [ -f "$conf" ] && head -1 "$conf" | grep -qxF "$marker"; }
 
 # stop_daemons NAME...: stop them and wait until they have exited
@@ -20,10 +30,8 @@ stop_daemons() {
   for d in "$@"; do
     pkill -x "$d" 2>/dev/null || true
   done
-  local pattern
-  pattern=$(IFS='|'; echo "$*")
   for _ in $(seq 100); do
-    pgrep -x "$pattern" > /dev/null || return 0
+    running "$@" || return 0
     sleep 0.2
   done
   echo "slurm: $* still running after 20 s" >&2
@@ -120,24 +128,26 @@ if [ ! -s /etc/munge/munge.key ]; then
 fi
 chmod 400 /etc/munge/munge.key
 mkdir -p /run/munge /var/log/munge /var/lib/munge
-if ! pgrep -x munged > /dev/null; then
-  munged --force
+if ! running munged; then
+  munged --force 9>&-
 fi
 
 if $restart; then
   stop_daemons slurmd slurmctld
 fi
-pgrep -x slurmctld > /dev/null || slurmctld
-pgrep -x slurmd > /dev/null || slurmd
+# (the daemons must not inherit the lock's descriptor: they would hold it for good)
+running slurmctld || slurmctld 9>&-
+running slurmd || slurmd 9>&-
 
 for _ in $(seq 60); do
-  if sinfo -h -o '%t' 2> /dev/null | grep -qE '^(idle|mix|alloc)'; then
-    echo "slurm: up ($(sinfo -h -o '%P %D node(s) %c CPUs %t'))"
+  # (a client waits long for a controller that is still starting: bound each call)
+  if timeout 5 sinfo -h -o '%t' 2> /dev/null | grep -qE '^(idle|mix|alloc)'; then
+    echo "slurm: up ($(timeout 5 sinfo -h -o '%P %D node(s) %c CPUs %t'))"
     exit 0
   fi
-  scontrol update nodename="$host" state=resume > /dev/null 2>&1 || true
+  timeout 5 scontrol update nodename="$host" state=resume > /dev/null 2>&1 || true
   sleep 0.5
 done
 echo "slurm: the node did not come up; see $logs/slurmctld.log and $logs/slurmd.log" >&2
-sinfo >&2 || true
+timeout 5 sinfo >&2 || true
 exit 1
