@@ -353,3 +353,12 @@ def test_np_runs_mpirun_inside_the_jobs_allocation(cluster, tmp_path):
     assert "with 2 ranks" in (case_dir / "log.Allrun").read_text()
     assert (case_dir / "processor1").is_dir()
     assert slurm.job_state((case_dir / slurm.JOB_FILE).read_text().strip()) == ("COMPLETED", "0:0")
+
+
+def test_the_daemons_do_not_hold_the_start_lock(cluster):
+    # The daemons once inherited the lock's descriptor from `slurm.sh start`: every later
+    # start then waited on it for good. Another test's start may hold it for a moment.
+    done = subprocess.run(
+        ["flock", "-w", "30", "/var/lock/harness-slurm.lock", "true"], capture_output=True
+    )
+    assert done.returncode == 0, "the start lock is held (by a daemon?)"
