@@ -207,9 +207,9 @@ def write_script(case_dir: Path, options: SlurmOptions, ranks: int) -> Path:
     return script
 
 
-def _command(args: list[str], timeout: float = 60) -> subprocess.CompletedProcess[str]:
+def _command(args: list[str], timeout: float = 60, **kw: Any) -> subprocess.CompletedProcess[str]:
     try:
-        return subprocess.run(args, capture_output=True, text=True, timeout=timeout)
+        return subprocess.run(args, capture_output=True, text=True, timeout=timeout, **kw)
     except (OSError, subprocess.TimeoutExpired) as exc:
         raise HarnessError(f"{args[0]} failed: {exc}") from None
 
@@ -217,17 +217,12 @@ def _command(args: list[str], timeout: float = 60) -> subprocess.CompletedProces
 def submit(case_dir: Path, toolchain: Toolchain) -> str:
     """sbatch the case's script from the case folder, in the environment a local run has
     (sbatch hands it to the job); the job id is kept in JOB_FILE."""
-    try:
-        done = subprocess.run(
-            ["sbatch", "--parsable", SCRIPT],
-            cwd=case_dir,
-            env=toolchain.environment_in(case_dir),
-            capture_output=True,
-            text=True,
-            timeout=120,
-        )
-    except (OSError, subprocess.TimeoutExpired) as exc:
-        raise HarnessError(f"sbatch failed for {case_dir}: {exc}") from None
+    done = _command(
+        ["sbatch", "--parsable", SCRIPT],
+        timeout=120,
+        cwd=case_dir,
+        env=toolchain.environment_in(case_dir),
+    )
     if done.returncode != 0:
         raise HarnessError(f"sbatch refused {case_dir}/{SCRIPT}: {done.stderr.strip()}")
     job = done.stdout.strip().split(";")[0]
@@ -363,7 +358,7 @@ def run_case_slurm(
                 None,
                 f"job {job}: its logs did not advance for {watchdog:g} s "
                 f"(last simulated time {follow.sim_time:g} s); scancelled",
-                tail(_logs(case_dir)[-1] if _logs(case_dir) else case_dir / "log.Allrun"),
+                tail(next(reversed(_logs(case_dir)), case_dir / "log.Allrun")),
             )
         follow.read(now)
         if cancel is not None and cancel.is_set():
