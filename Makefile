@@ -37,8 +37,8 @@ lint: venv
 	@$(VENV)/bin/mypy
 
 # Removes build products and the venv; run folders under reports/ are kept.
-# A single-node Slurm on this machine (installs slurm-wlm and munge, writes slurm.conf,
-# starts munged, slurmctld, slurmd; idempotent), for `--executor slurm` and its tests.
+# A single-node Slurm on this machine (installs slurm-wlm, slurmdbd, munge, mariadb; writes its confs,
+# starts munged, MariaDB, slurmdbd, slurmctld, slurmd; idempotent), for `--executor slurm` and its tests.
 slurm:
 	@bash scripts/slurm.sh start
 

@@ -216,6 +216,13 @@ def test_a_sweep_through_slurm_matches_the_local_sweep(cluster, tmp_path):
         assert (state, code) == ("COMPLETED", "0:0")
         assert (job_file.parent / "sbatch.sh").is_file()
         assert (job_file.parent / "ran").is_file(), "the setup command ran in the job"
+    # and plain `sacct` (the cluster's accounting database, not the harness) lists them
+    ids = [job_file.read_text().strip() for job_file in jobs]
+    listed = subprocess.run(
+        ["sacct", "-X", "-n", "-P", "-o", "JobID,State,ExitCode", "-j", ",".join(ids)],
+        capture_output=True, text=True, timeout=30, check=True,
+    ).stdout.split()  # fmt: skip
+    assert sorted(listed) == sorted(f"{i}|COMPLETED|0:0" for i in ids)
 
 
 def _rendered(tmp_path: Path, method: str, **params: float) -> Path:

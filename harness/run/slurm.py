@@ -8,8 +8,8 @@ callables to run on the nodes, psij-python and pyslurm add a layer or a compiled
 the same four commands).
 
 Job states: `squeue` while the job is queued or running; once it has left the queue,
-`sacct` (a cluster with accounting), else `sacct --completion` (a cluster with only a job
-completion log, like `make slurm`'s), else `scontrol show job` (recently finished jobs).
+`sacct` (a cluster with accounting, like `make slurm`'s), else `sacct --completion` (a
+cluster with only a job completion log), else `scontrol show job` (recently finished jobs).
 """
 
 from __future__ import annotations
