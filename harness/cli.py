@@ -249,6 +249,13 @@ def _add_verify(p: argparse.ArgumentParser) -> None:
         help="particle volume fraction of the suspension (below closePacking)",
     )
     p.add_argument(
+        "--classes",
+        metavar="D:RHO:C,...",
+        help="settling check: several proppant classes, each diameter [m]:density "
+        "[kg/m^3]:concentration (volume fraction), comma-separated (concentration "
+        "method)",
+    )
+    p.add_argument(
         "--friction",
         choices=tuple(PARAMETERS["wallFrictionLaw"].choices),
         help="hele-shaw check: the wall friction law (default laminar)",
@@ -639,6 +646,7 @@ def _verify_options(args: argparse.Namespace) -> dict[str, float | str]:
         "viscosity": ("hele-shaw", "settling", "sedimentation", "rest"),
         "diameter": ("settling", "sedimentation"),
         "concentration": ("settling", "sedimentation"),
+        "classes": ("settling",),
         "scheme": ("advection",),
         "friction": ("hele-shaw",),
         "gap_reynolds": ("hele-shaw",),
@@ -703,7 +711,34 @@ def _verify_options(args: argparse.Namespace) -> dict[str, float | str]:
             f"packingCutoffWidth = {band:g}: above it (the packing band, up to closePacking "
             f"= {packing:g}) the particles pack rather than settle"
         )
+    if "classes" in options:
+        classes, total = _classes(options)
+        if args.method != "concentration":
+            raise UsageError(
+                "--classes runs the concentration method only (MP-PIC does not carry "
+                "proppant classes yet)"
+            )
+        for flag in ("diameter", "concentration"):
+            if flag in options:
+                raise UsageError(f"--{flag} and --classes: the classes give each its own")
+        if total > band:
+            raise HarnessError(
+                f"--classes: the concentrations sum to {total:g}; the total must be at most "
+                f"closePacking - packingCutoffWidth = {band:g}"
+            )
+        for k, c in enumerate(classes):
+            if c.diameter >= aperture:
+                raise HarnessError(
+                    f"--classes: class {k + 1} diameter {c.diameter:g} m must be below the "
+                    f"aperture {aperture:g} m"
+                )
     return options
+
+
+def _classes(options: dict[str, float | str]) -> tuple[list[Any], float]:
+    from .case.proppants import parse_class_concentrations
+
+    return parse_class_concentrations(str(options["classes"]), "--classes")
 
 
 def _cmd_verify(args: argparse.Namespace) -> int:
@@ -717,7 +752,15 @@ def _cmd_verify(args: argparse.Namespace) -> int:
         "verify",
         "work folder",
     )
-    result = check_module(args.check).run(args.method, workdir, **options)
+    if "classes" in options:
+        from .checks.verify import class_settling
+
+        classes, total = _classes(options)
+        result = class_settling.run(
+            args.method, workdir, classes, total, float(options.get("viscosity", 1e-3))
+        )
+    else:
+        result = check_module(args.check).run(args.method, workdir, **options)
     print(json.dumps(result.to_json(), indent=2) if args.json else result.summary())
     return 0 if result.passed else 1
 

@@ -13,6 +13,10 @@ Equations (Zeng & Li 2020):
 - Packing cut-off: 1 below Ccp - width, cubic smooth step to 0 at Ccp.
 - Kynch settling flux of the concentration method: F(C) = C (1 - C) v(C) cut-off(C)
   (C++: settling/kynchSettlingFlux, which tabulates it and takes its Godunov face flux).
+- Several proppant classes (C++: settling/multiClassSettling): class i's slip v_i solves
+  D_i(v_i) v_i = (rho_i - rho_s) g / (rho_i alpha_f), rho_s the suspension's density,
+  alpha_f = 1 - sum C_j; relative to the slurry it moves at
+  W_i = (v_i - sum_j C_j v_j) cut-off(sum C_j). One class: (1 - C) v(C) cut-off(C).
 - Slot wall friction over its laminar value, phi(Re_w) at the gap Reynolds number
   Re_w = rho |u| w / mu: 1 for the laminar law (the cubic law 12 mu/w^2); for Dean's law
   the larger of the laminar and Dean's (1978) turbulent channel friction,
@@ -21,8 +25,8 @@ Equations (Zeng & Li 2020):
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from dataclasses import dataclass
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -110,8 +114,10 @@ class Closures:
 
     def hindered_slip(self, c: float, mu: float | None = None) -> float:
         """Hindered terminal slip speed [m/s]: solves drag(v) v = reduced gravity."""
-        mu = self.mu_fluid if mu is None else mu
-        g_prime = self.reduced_gravity
+        return self.terminal_slip(c, self.mu_fluid if mu is None else mu, self.reduced_gravity)
+
+    def terminal_slip(self, c: float, mu: float, g_prime: float) -> float:
+        """The slip speed [m/s] at which drag(v) v = g_prime; 0 for g_prime <= 0."""
         if g_prime <= 0.0:
             return 0.0
         alpha_f = 1.0 - c
@@ -176,6 +182,35 @@ class Closures:
     # -- array versions --------------------------------------------------------------------
     def viscosity_array(self, c: ArrayLike) -> np.ndarray:
         return np.vectorize(self.viscosity, otypes=[float])(c)
+
+
+def class_closures(mixture: Closures, diameter: float, density: float) -> Closures:
+    """One proppant class of a mixture: the mixture's fluid and constants, the class's
+    particle diameter and density (proppantClosures' class constructor)."""
+    return replace(mixture, d_particle=diameter, rho_particle=density)
+
+
+def class_slips(classes: Sequence[Closures], concentrations: ArrayLike) -> np.ndarray:
+    """Slip of each class relative to the fluid, along g [m/s] (negative: it rises), at
+    the class concentrations: D_i(v_i) v_i = (rho_i - rho_s) g / (rho_i alpha_f)."""
+    cs = np.asarray(concentrations, dtype=float)
+    c = float(cs.sum())
+    alpha_f = 1.0 - c
+    rho_s = classes[0].rho_fluid * alpha_f + float(np.dot([k.rho_particle for k in classes], cs))
+    slips = []
+    for k in classes:
+        g_prime = (k.rho_particle - rho_s) * k.gravity / (k.rho_particle * alpha_f)
+        v = k.terminal_slip(c, k.mu_fluid, abs(g_prime))
+        slips.append(v if g_prime >= 0.0 else -v)
+    return np.array(slips)
+
+
+def class_velocities(classes: Sequence[Closures], concentrations: ArrayLike) -> np.ndarray:
+    """Settling velocity of each class relative to the slurry, along g, with the packing
+    cut-off of the total [m/s]: W_i = (v_i - sum_j C_j v_j) cut-off(C)."""
+    v = class_slips(classes, concentrations)
+    c = np.asarray(concentrations, dtype=float)
+    return (v - float(c @ v)) * classes[0].packing_cutoff(float(c.sum()))
 
 
 def packing_ramp(c: float, close_packing: float, width: float) -> float:

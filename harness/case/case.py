@@ -24,6 +24,7 @@ from .aperture import ApertureTable, check_aperture, load_aperture_csv
 from .methods import KEYS, METHODS
 from .parameters import PARAMETERS, defaults, problems
 from .ports import Port, check_ports, parse_port, port_area
+from .proppants import ProppantClass, check_classes, mixture_properties, parse_class
 from .schedule import Stage, check_stages, parse_stage, peak_flow
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -61,6 +62,9 @@ class Case:
     ports: list[Port] = field(default_factory=list)
     #: the injection schedule (harness/case/schedule.py); empty: constant injection
     stages: list[Stage] = field(default_factory=list)
+    #: proppant classes (harness/case/proppants.py); empty: one proppant, dParticle and
+    #: rhoParticle
+    proppants: list[ProppantClass] = field(default_factory=list)
     #: the aperture grid of apertureProfile table (harness/case/aperture.py)
     aperture_table: ApertureTable | None = None
     #: laboratory measurements the report shows beside the results (harness/experiments.py)
@@ -72,6 +76,15 @@ class Case:
     # -- building -----------------------------------------------------------------------------
     def set(self, name: str, value: Any) -> None:
         self.parameters[name] = coerce(name, value)
+
+    def set_classes(self, classes: list[ProppantClass]) -> None:
+        """Carry these proppant classes (two or more; [] for one proppant): dParticle and
+        rhoParticle become the mixture's (mixture_properties)."""
+        check_classes(classes)
+        self.proppants = list(classes)
+        if classes:
+            for name, value in mixture_properties(classes).items():
+                self.set(name, value)
 
     def set_for_method(self, method: str, name: str, value: Any) -> None:
         """Override one parameter for one method only."""
@@ -181,6 +194,13 @@ class Case:
         if self.closed and self.periodic:
             raise HarnessError("a case is either closed or periodic, not both")
         self._check_regions()
+        check_classes(self.proppants)
+        if self.proppants and "mppic" in (methods or KEYS):
+            raise HarnessError(
+                "proppant classes ([[proppants]]): only the concentration method carries "
+                "them so far; MP-PIC's classes are not built yet (run with --method "
+                "concentration)"
+            )
         check_ports(self)
         check_stages(self)
         check_aperture(self, methods)
@@ -307,6 +327,7 @@ CASE_FILE_KEYS = (
     "regions",
     "ports",
     "stages",
+    "proppants",
     "experiment",
     "aperture_table",
     *KEYS,  # [concentration], [mppic]: that method's parameter overrides
@@ -322,7 +343,7 @@ def _number(value: Any, what: str) -> float:
 
 def load_case(path: str | Path) -> Case:
     """Read a case file: optional `description`, `reynolds`, `closed`, `periodic`,
-    [parameters], [[regions]], [[ports]], [[stages]], and a table per method
+    [parameters], [[regions]], [[ports]], [[stages]], [[proppants]], and a table per method
     ([concentration], [mppic]) of parameters for that method only."""
     path = Path(path)
     if not path.is_file():
@@ -364,6 +385,9 @@ def load_case(path: str | Path) -> Case:
     stages = data.get("stages", [])
     if not isinstance(stages, list):
         raise HarnessError(f"case file {path}: stages must be [[stages]] tables")
+    proppants = data.get("proppants", [])
+    if not isinstance(proppants, list):
+        raise HarnessError(f"case file {path}: proppants must be [[proppants]] tables")
     case = Case(
         name=path.stem,
         description=data.get("description", ""),
@@ -389,6 +413,16 @@ def load_case(path: str | Path) -> Case:
             )
         )
     case.ports = [parse_port(p, f"case file {path}: port {k + 1}") for k, p in enumerate(ports)]
+    if proppants:
+        given = sorted({"dParticle", "rhoParticle"} & set(parameters))
+        if given:
+            raise HarnessError(
+                f"case file {path}: [parameters] {', '.join(given)} with [[proppants]]: the "
+                "classes give each its own diameter and density"
+            )
+        case.set_classes(
+            [parse_class(c, f"case file {path}: proppant {k + 1}") for k, c in enumerate(proppants)]
+        )
     experiment = data.get("experiment", "")
     if experiment and experiment not in EXPERIMENTS:
         raise HarnessError(

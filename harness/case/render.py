@@ -36,6 +36,8 @@ EXECUTABLE = {"Allrun", "Allclean"}
 _PARTIALS = {"header.j2"}
 #: Rendered once per initial-parcel group, not as a single file.
 _PER_GROUP = "kinematicCloudPositions.j2"
+#: Rendered once more per proppant class (as C.<class>), beside the total.
+_PER_CLASS = "C.j2"
 #: Files only some cases have: template name -> does this case have it.
 _ONLY_IF = {
     "topoSetDict.j2": lambda case: bool(case.ports),
@@ -232,6 +234,7 @@ def render_case(case: Case, method: str, dest: Path, toolchain: Toolchain | None
         "wall_patches": wall_patches(case) if case.ports else (),
         "aperture_table": table_entries(case.aperture_table) if case.aperture_table else {},
         "aperture_table_source": _table_source(case),
+        "proppant_class": None,
     }
     context["initial_field_text"] = initial_field_text(case)
     dest.mkdir(parents=True, exist_ok=True)
@@ -251,6 +254,11 @@ def render_case(case: Case, method: str, dest: Path, toolchain: Toolchain | None
         if src.suffix == ".j2":
             template = env.get_template(src.relative_to(TEMPLATES).as_posix())
             out.write_text(template.render(**context))
+            if src.name == _PER_CLASS:
+                for proppant_class in case.proppants:
+                    (out.parent / proppant_class.field).write_text(
+                        template.render(**{**context, "proppant_class": proppant_class})
+                    )
         else:
             shutil.copyfile(src, out)
         if out.name in EXECUTABLE:

@@ -31,86 +31,141 @@
     // Net proppant volume out through each patch in this step [m3].
     scalarField patchFlux(mesh.boundary().size(), 0);
 
-    // Explicit residual R(C) = net particle outflow/capacity per cell (cell
-    // values only: the update is followed by correctBoundaryConditions), and
-    // its boundary flux.
-    auto residual = [&](const volScalarField& Ck, const scalar weight)
+    // Explicit residuals R = net particle outflow/capacity per cell of every
+    // transported field (C, or each proppant class's: cell values only, the
+    // update is followed by correctBoundaryConditions), from the fluxes of
+    // the current stage values; their boundary flux into patchFlux.
+    const label nFields = transported.size();
+    auto residuals = [&](const scalar weight)
     {
-        surfaceScalarField phiC
-        (
-            fvc::flux(phiS, Ck, "div(phiS,C)")
-        );
-        tmp<surfaceScalarField> tphiSettling;
+        PtrList<surfaceScalarField> phiC(nFields);
+        forAll(transported, i)
+        {
+            phiC.set
+            (
+                i,
+                new surfaceScalarField
+                (
+                    fvc::flux(phiS, transported[i], "div(phiS,C)")
+                )
+            );
+        }
+        PtrList<surfaceScalarField> phiSettling(nFields);
         if (controls.settling())
         {
-            tphiSettling = settling.faceFlux(Ck, gDotSf);
-            phiC += tphiSettling();
+            if (classSettling)
+            {
+                phiSettling = classSettling->faceFluxes(transported, gDotSf);
+            }
+            else
+            {
+                phiSettling.set(0, settling.faceFlux(C, gDotSf).ptr());
+            }
+            forAll(phiC, i)
+            {
+                phiC[i] += phiSettling[i];
+            }
         }
         if (controls.boundedConvection())
         {
-            // Each call is one forward-Euler step of size dt from Ck (every
-            // SSP-RK3 stage is): limit toward upwind + the same settling flux.
-            surfaceScalarField phiLow(phiS*upwindC.interpolate(Ck));
-            if (controls.settling())
+            // Each call is one forward-Euler step of size dt from the stage
+            // values (every SSP-RK3 stage is): limit toward upwind + the
+            // same settling flux.
+            PtrList<surfaceScalarField> phiLow(nFields);
+            forAll(phiLow, i)
             {
-                phiLow += tphiSettling();
+                phiLow.set
+                (
+                    i,
+                    new surfaceScalarField
+                    (
+                        phiS*upwindC.interpolate(transported[i])
+                    )
+                );
+                if (controls.settling())
+                {
+                    phiLow[i] += phiSettling[i];
+                }
             }
             nLimitedFaces +=
-                limitFluxToBounds(phiC, phiLow, Ck, capacity, dt, CLower, CUpper);
+                classSettling
+              ? limitFluxesToBounds
+                (
+                    phiC, phiLow, transported, C, capacity, dt, CLower, CUpper
+                )
+              : limitFluxToBounds
+                (
+                    phiC[0], phiLow[0], C, capacity, dt, CLower, CUpper
+                );
         }
-        // The slot's own patches only: they come first and alike on every
-        // processor (processor patches differ per rank, and what crosses
-        // them stays in the slot).
-        forAll(patchFlux, patchi)
+        List<scalarField> R(nFields);
+        forAll(phiC, i)
         {
-            if (!isA<processorFvPatch>(mesh.boundary()[patchi]))
+            // The slot's own patches only: they come first and alike on
+            // every processor (processor patches differ per rank, and what
+            // crosses them stays in the slot).
+            forAll(patchFlux, patchi)
             {
-                patchFlux[patchi] +=
-                    weight*dt*gSum(phiC.boundaryField()[patchi]);
+                if (!isA<processorFvPatch>(mesh.boundary()[patchi]))
+                {
+                    patchFlux[patchi] +=
+                        weight*dt*gSum(phiC[i].boundaryField()[patchi]);
+                }
             }
-        }
-        scalarField R(mesh.nCells(), Zero);
-        const labelUList& own = mesh.owner();
-        const labelUList& nei = mesh.neighbour();
-        forAll(own, facei)
-        {
-            R[own[facei]] += phiC[facei];
-            R[nei[facei]] -= phiC[facei];
-        }
-        forAll(mesh.boundary(), patchi)
-        {
-            const labelUList& cells = mesh.boundary()[patchi].faceCells();
-            const fvsPatchScalarField& pphi = phiC.boundaryField()[patchi];
-            forAll(pphi, facei)
+            R[i].setSize(mesh.nCells(), Zero);
+            scalarField& Ri = R[i];
+            const labelUList& own = mesh.owner();
+            const labelUList& nei = mesh.neighbour();
+            forAll(own, facei)
             {
-                R[cells[facei]] += pphi[facei];
+                Ri[own[facei]] += phiC[i][facei];
+                Ri[nei[facei]] -= phiC[i][facei];
             }
+            forAll(mesh.boundary(), patchi)
+            {
+                const labelUList& cells = mesh.boundary()[patchi].faceCells();
+                const fvsPatchScalarField& pphi = phiC[i].boundaryField()[patchi];
+                forAll(pphi, facei)
+                {
+                    Ri[cells[facei]] += pphi[facei];
+                }
+            }
+            Ri /= capacity;
         }
-        R /= capacity;
         return R;
     };
 
-    // C = a C0 + b (C - dt R(C)): forward Euler (a = 0, b = 1) and the SSP
-    // Runge-Kutta stages, in place on the cell values.
+    // C = a C0 + b (C - dt R(C)) for every transported field: forward Euler
+    // (a = 0, b = 1) and the SSP Runge-Kutta stages, in place on the cell
+    // values; then the classes' total.
     auto stage = [&]
     (
-        const scalarField* C0,
+        const List<scalarField>* C0,
         const scalar a,
         const scalar b,
         const scalar weight
     )
     {
-        const scalarField R(residual(C, weight));
-        scalarField& Ci = C.primitiveFieldRef();
-        if (C0)
+        const List<scalarField> R(residuals(weight));
+        forAll(transported, k)
         {
-            forAll(Ci, i) { Ci[i] = a*(*C0)[i] + b*(Ci[i] - dt*R[i]); }
+            const scalarField& Rk = R[k];
+            scalarField& Ci = transported[k].primitiveFieldRef();
+            if (C0)
+            {
+                const scalarField& C0k = (*C0)[k];
+                forAll(Ci, i) { Ci[i] = a*C0k[i] + b*(Ci[i] - dt*Rk[i]); }
+            }
+            else
+            {
+                forAll(Ci, i) { Ci[i] -= dt*Rk[i]; }
+            }
+            transported[k].correctBoundaryConditions();
         }
-        else
+        if (classSettling)
         {
-            forAll(Ci, i) { Ci[i] -= dt*R[i]; }
+            #include "sumClasses.H"
         }
-        C.correctBoundaryConditions();
     };
 
     for (label sub = 0; sub < nSub; ++sub)
@@ -120,7 +175,11 @@
             stage(nullptr, 0, 1, 1.0);
             continue;
         }
-        const scalarField C0(C.primitiveField());
+        List<scalarField> C0(nFields);
+        forAll(transported, k)
+        {
+            C0[k] = transported[k].primitiveField();
+        }
         stage(&C0, 0, 1, 1.0/6.0);
         stage(&C0, 0.75, 0.25, 1.0/6.0);
         stage(&C0, 1.0/3.0, 2.0/3.0, 2.0/3.0);

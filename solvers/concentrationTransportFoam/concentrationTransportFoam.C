@@ -26,6 +26,10 @@ Description
          The default scheme is WENO5 (library proppantModels, convection/)
          with the global-bounds flux limiter (boundedFluxLimiter).
 
+    With proppant classes (caseParameters' proppantClasses) step 3 advances
+    one field per class, C.<class>, with each class's hindered settling in
+    the mixture (multiClassSettling), and C is their total; the slurry
+    density is rho_f (1 - C) + sum_i rho_i C_i.
     flowModel prescribed (verification) skips step 2: phiS stays the flux
     of the initial Us field.
 
@@ -45,6 +49,7 @@ Description
 #include "caseParameterChecks.H"
 #include "concentrationControls.H"
 #include "kynchSettlingFlux.H"
+#include "multiClassSettling.H"
 #include "upwind.H"
 #include "boundedFluxLimiter.H"
 #include "slotAperture.H"
@@ -72,6 +77,10 @@ int main(int argc, char *argv[])
         // Function1s): the pressure equation's flux conditions read Us's
         // boundary values, the concentration fluxes C's.
         Us.correctBoundaryConditions();
+        forAll(transported, i)
+        {
+            transported[i].correctBoundaryConditions();
+        }
         C.correctBoundaryConditions();
         Info<< "Time = " << runTime.timeName() << nl << endl;
 

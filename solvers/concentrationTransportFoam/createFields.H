@@ -63,6 +63,50 @@ volScalarField C
 );
 checkVolumeFraction(C, closures);
 
+// Proppant classes (caseParameters' proppantClasses): a concentration field
+// each, C.<class>; C is then their sum (its boundary conditions the total's).
+// Without classes, C itself is the one proppant's.
+autoPtr<multiClassSettling> classSettling;
+PtrList<volScalarField> classC;
+if (multiClassSettling::active(caseParameters))
+{
+    classSettling.reset(new multiClassSettling(closures, caseParameters));
+    classC.setSize(classSettling->size());
+    forAll(classC, i)
+    {
+        const word name("C." + classSettling->names()[i]);
+        Info<< "Reading field " << name << nl << endl;
+        classC.set
+        (
+            i,
+            new volScalarField
+            (
+                IOobject(name, runTime.timeName(), mesh, IOobject::MUST_READ,
+                         IOobject::AUTO_WRITE),
+                mesh
+            )
+        );
+        checkVolumeFraction(classC[i], closures);
+    }
+    // (the cells only: the conditions need phiS; the time loop corrects them)
+    C.primitiveFieldRef() = Zero;
+    forAll(classC, i)
+    {
+        C.primitiveFieldRef() += classC[i].primitiveField();
+    }
+    checkVolumeFraction(C, closures);
+}
+// The fields the concentration update advances
+UPtrList<volScalarField> transported(classC.size() ? classC.size() : 1);
+if (classC.size())
+{
+    forAll(classC, i) { transported.set(i, &classC[i]); }
+}
+else
+{
+    transported.set(0, &C);
+}
+
 Info<< "Reading field p_rgh\n" << endl;
 volScalarField p_rgh
 (
@@ -130,7 +174,8 @@ const surfaceScalarField gDotSf("gDotSf", (gHat & mesh.Sf())*apertureRatioF);
 // Courant contribution of the fastest settling wave (constant in time).
 const scalarField settlingWaveSum
 (
-    settling.maxWaveSpeed()*fvc::surfaceSum(mag(gDotSf))().primitiveField()
+    (classSettling ? classSettling->maxWaveSpeed() : settling.maxWaveSpeed())
+   *fvc::surfaceSum(mag(gDotSf))().primitiveField()
 );
 
 Info<< "Calculating field g.h\n" << endl;
@@ -146,6 +191,7 @@ volScalarField rho
              IOobject::AUTO_WRITE),
     rhoF*(1 - C) + rhoP*C
 );
+#include "slurryDensity.H"
 
 volScalarField mu
 (

@@ -3,6 +3,7 @@
 
 // Slurry properties at the new concentration, and the output velocities.
 rho = rhoF*(1 - C) + rhoP*C;
+#include "slurryDensity.H"
 if (controls.slurryViscosity())
 {
     mu = closures.viscosity(C);
@@ -18,6 +19,12 @@ if (runTime.writeTime())
     Us.correctBoundaryConditions();
 
     // u_p = u_s + (1 - C) v(C) g/|g| (Eq. 5 with u_s = u_f + C v g/|g|)
-    const volScalarField vs(closures.settlingSpeed(C));
-    Up = Us + (controls.settling() ? (1 - C)*vs*gHat : 0*vs*gHat);
+    // (classes: the proppant-volume mean of the classes' settling)
+    const volScalarField vs
+    (
+        classSettling
+      ? classSettling->meanSettlingSpeed(transported)
+      : (1 - C)*closures.settlingSpeed(C)
+    );
+    Up = Us + (controls.settling() ? vs*gHat : 0*vs*gHat);
 }

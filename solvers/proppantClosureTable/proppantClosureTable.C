@@ -17,7 +17,10 @@ Description
     Columns: C mu viscosity drag(slip=0.01) hinderedSlip packingCutoff
     settlingSpeed kynchFlux tabulatedKynchFlux (SI units; the last three use
     muFluid of the dictionary). With -gapReynolds '(100 3000)': Re and the
-    wall friction ratio (wallFrictionLaw of the dictionary) instead.
+    wall friction ratio (wallFrictionLaw of the dictionary) instead. With
+    -classConcentrations '((0.05 0.1) (0.2 0.1))' and the dictionary's
+    proppantClasses: each row's class concentrations, the classes' slips
+    relative to the fluid and their velocities relative to the slurry.
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
@@ -25,6 +28,7 @@ Description
 #include "IOmanip.H"
 #include "proppantClosures.H"
 #include "kynchSettlingFlux.H"
+#include "multiClassSettling.H"
 
 using namespace Foam;
 
@@ -43,6 +47,13 @@ int main(int argc, char *argv[])
         "Instead: the wall friction ratio at these gap Reynolds numbers"
     );
 
+    argList::addOption
+    (
+        "classConcentrations", "list",
+        "Instead: the proppant classes' slips and velocities at these lists"
+        " of class concentrations ((C1 C2 ...) ...)"
+    );
+
     argList args(argc, argv, false, false, false);
 
     const fileName dictFile(args.get<fileName>("dict"));
@@ -56,6 +67,41 @@ int main(int argc, char *argv[])
     const dictionary dict(is);
     const proppantClosures closures(dict);
     const kynchSettlingFlux kynch(closures);
+
+    if (args.found("classConcentrations"))
+    {
+        // One row per list of class concentrations: the concentrations, the
+        // slips relative to the fluid, the velocities relative to the slurry
+        const multiClassSettling classes(closures, dict);
+        Info<< setprecision(17) << "# C_i... slip_i... velocity_i... ("
+            << classes.names() << ")" << nl;
+        for
+        (
+            const scalarList& Ci
+          : args.get<List<scalarList>>("classConcentrations")
+        )
+        {
+            if (Ci.size() != classes.size())
+            {
+                FatalErrorInFunction
+                    << Ci.size() << " concentrations for "
+                    << classes.size() << " classes" << exit(FatalError);
+            }
+            scalarList v(Ci.size());
+            scalarList W(Ci.size());
+            classes.slips(Ci, v);
+            classes.velocities(Ci, W);
+            for (const scalarList& column : {Ci, v, W})
+            {
+                for (const scalar x : column)
+                {
+                    Info<< x << ' ';
+                }
+            }
+            Info<< nl;
+        }
+        return 0;
+    }
 
     if (args.found("gapReynolds"))
     {

@@ -31,6 +31,19 @@ Foam::proppantClosures::proppantClosures(const dictionary& dict)
 {}
 
 
+Foam::proppantClosures::proppantClosures
+(
+    const proppantClosures& mixture,
+    const dictionary& classDict
+)
+:
+    proppantClosures(mixture)
+{
+    rhoParticle_ = readParameter(classDict, "rhoParticle");
+    dParticle_ = readParameter(classDict, "dParticle");
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::scalar Foam::proppantClosures::viscosity(const scalar C) const
@@ -99,10 +112,20 @@ Foam::scalar Foam::proppantClosures::hinderedSlip
     const scalar mu
 ) const
 {
+    return terminalSlip(C, mu, reducedGravity());
+}
+
+
+Foam::scalar Foam::proppantClosures::terminalSlip
+(
+    const scalar C,
+    const scalar mu,
+    const scalar gPrime
+) const
+{
     // Solve F(v) = D(v) v - g' = 0. F is increasing and convex in v, and
     // CdRe >= 24 puts the root below the Stokes speed: Newton from the
     // Stokes speed, kept inside the bracket [lo, hi] by bisection.
-    const scalar gPrime = reducedGravity();
     if (gPrime <= 0)
     {
         return 0;

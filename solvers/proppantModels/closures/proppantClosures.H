@@ -75,6 +75,15 @@ public:
         //- Construct from the case parameter dictionary
         explicit proppantClosures(const dictionary& dict);
 
+        //- One proppant class of a mixture: the mixture's fluid and
+        //  constants, the class's rhoParticle and dParticle (its
+        //  proppantClasses sub-dictionary, checked against the registry)
+        proppantClosures
+        (
+            const proppantClosures& mixture,
+            const dictionary& classDict
+        );
+
 
     // Access
 
@@ -106,6 +115,16 @@ public:
 
         //- Hindered terminal slip speed [m/s] at C, in a fluid of viscosity mu
         scalar hinderedSlip(const scalar C, const scalar mu) const;
+
+        //- The slip speed [m/s] at which the drag per unit particle mass
+        //  balances the acceleration gPrime (hinderedSlip: the reduced
+        //  gravity); 0 for gPrime <= 0
+        scalar terminalSlip
+        (
+            const scalar C,
+            const scalar mu,
+            const scalar gPrime
+        ) const;
 
         //- Smooth packing cut-off in [0, 1]: 1 far from packing, 0 at Ccp
         scalar packingCutoff(const scalar C) const;

@@ -147,3 +147,108 @@ Foam::label Foam::limitFluxToBounds
 
     return nLimited;
 }
+
+
+namespace
+{
+
+// theta = min(theta, (limited - low)/(high - low)) face by face
+void takeTheta
+(
+    Foam::surfaceScalarField& theta,
+    const Foam::surfaceScalarField& limited,
+    const Foam::surfaceScalarField& low,
+    const Foam::surfaceScalarField& high
+)
+{
+    using namespace Foam;
+    auto update = [](scalar& t, scalar lim, scalar lo, scalar hi)
+    {
+        const scalar A = hi - lo;
+        if (mag(A) > VSMALL)
+        {
+            t = min(t, max(scalar(0), (lim - lo)/A));
+        }
+    };
+    forAll(theta, facei)
+    {
+        update(theta[facei], limited[facei], low[facei], high[facei]);
+    }
+    forAll(theta.boundaryField(), patchi)
+    {
+        scalarField& tp = theta.boundaryFieldRef()[patchi];
+        forAll(tp, facei)
+        {
+            update
+            (
+                tp[facei],
+                limited.boundaryField()[patchi][facei],
+                low.boundaryField()[patchi][facei],
+                high.boundaryField()[patchi][facei]
+            );
+        }
+    }
+}
+
+} // End anonymous namespace
+
+
+Foam::label Foam::limitFluxesToBounds
+(
+    PtrList<surfaceScalarField>& phiHigh,
+    const PtrList<surfaceScalarField>& phiLow,
+    const UPtrList<volScalarField>& C,
+    const volScalarField& Ctotal,
+    const scalarField& capacity,
+    const scalar dt,
+    const scalar lower,
+    const scalar upper
+)
+{
+    const fvMesh& mesh = Ctotal.mesh();
+    surfaceScalarField theta
+    (
+        IOobject("theta", mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedScalar("one", dimless, 1.0)
+    );
+    surfaceScalarField totalHigh(phiHigh[0]);
+    surfaceScalarField totalLow(phiLow[0]);
+    forAll(phiHigh, i)
+    {
+        surfaceScalarField limited(phiHigh[i]);
+        limitFluxToBounds
+        (
+            limited, phiLow[i], C[i], capacity, dt, 0, upper
+        );
+        takeTheta(theta, limited, phiLow[i], phiHigh[i]);
+        if (i > 0)
+        {
+            totalHigh += phiHigh[i];
+            totalLow += phiLow[i];
+        }
+    }
+    surfaceScalarField limited(totalHigh);
+    limitFluxToBounds
+    (
+        limited, totalLow, Ctotal, capacity, dt, lower, upper
+    );
+    takeTheta(theta, limited, totalLow, totalHigh);
+
+    forAll(phiHigh, i)
+    {
+        phiHigh[i] = phiLow[i] + theta*(phiHigh[i] - phiLow[i]);
+    }
+    label nLimited = 0;
+    forAll(theta, facei)
+    {
+        if (theta[facei] < 1 - 1e-12)
+        {
+            ++nLimited;
+        }
+    }
+    return nLimited;
+}
+
+
+// ************************************************************************* //

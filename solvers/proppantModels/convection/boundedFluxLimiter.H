@@ -44,6 +44,8 @@ SourceFiles
 
 #include "volFields.H"
 #include "surfaceFields.H"
+#include "PtrList.H"
+#include "UPtrList.H"
 
 namespace Foam
 {
@@ -58,6 +60,25 @@ label limitFluxToBounds
     surfaceScalarField& phiHigh,
     const surfaceScalarField& phiLow,
     const volScalarField& C,
+    const scalarField& capacity,
+    const scalar dt,
+    const scalar lower,
+    const scalar upper
+);
+
+//- The same for the fields of several proppant classes and their total
+//  Ctotal = sum C: one theta per face for all classes, the smallest of each
+//  class's (within [0, upper]) and the total's (within [lower, upper], its
+//  fluxes the sums of the classes'). A smaller theta on a face keeps every
+//  bound a larger one kept (each cell's increments shrink toward the
+//  low-order update), so every class and the total stay within theirs.
+//  Returns the number of faces limited.
+label limitFluxesToBounds
+(
+    PtrList<surfaceScalarField>& phiHigh,
+    const PtrList<surfaceScalarField>& phiLow,
+    const UPtrList<volScalarField>& C,
+    const volScalarField& Ctotal,
     const scalarField& capacity,
     const scalar dt,
     const scalar lower,

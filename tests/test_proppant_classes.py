@@ -1,0 +1,247 @@
+"""Several proppant classes: the multi-class settling closure (C++ against its Python
+mirror, and the single-class closure it must reduce to), the case file's [[proppants]],
+their rendering, and the concentration method carrying them (the closed-column check:
+each class's slip, its mass, the order of the layers; a slot's inflow by class)."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from test_closures import PAPER, run_closure_table
+
+from harness.case.case import load_case, paper_case
+from harness.case.proppants import ProppantClass, parse_class_concentrations
+from harness.case.render import render_case
+from harness.checks.verify import class_settling
+from harness.closures import Closures, class_closures, class_slips, class_velocities
+from harness.errors import HarnessError
+from harness.results.fields import read_field, read_grid, time_names
+
+FINE = ProppantClass("fine", 1.5e-4, 2650.0, 0.5)
+COARSE = ProppantClass("coarse", 3e-4, 2650.0, 0.5)
+
+
+def _mixture(*classes: tuple[float, float]) -> list[Closures]:
+    base = Closures(**PAPER)
+    return [class_closures(base, d, rho) for d, rho in classes]
+
+
+# -- the closure ------------------------------------------------------------------------------
+
+
+def test_identical_classes_settle_as_the_single_class():
+    base = Closures(**PAPER)
+    twins = _mixture((6e-4, 2500.0), (6e-4, 2500.0), (6e-4, 2500.0))
+    for total in (0.01, 0.2, 0.45, 0.58):
+        w = class_velocities(twins, [total / 3] * 3)
+        single = (1 - total) * base.hindered_slip(total) * base.packing_cutoff(total)
+        assert np.allclose(w, single, rtol=1e-12, atol=0)
+        assert base.kynch_flux(total) == pytest.approx(total * w[0], rel=1e-12)
+
+
+def test_slips_balance_drag_against_the_buoyant_weight_in_the_suspension():
+    classes = _mixture((2e-4, 2650.0), (4e-4, 3300.0), (3e-4, 1050.0))
+    c = [0.1, 0.1, 0.05]
+    v = class_slips(classes, c)
+    alpha_f = 1 - sum(c)
+    rho_s = 1000.0 * alpha_f + 2650.0 * 0.1 + 3300.0 * 0.1 + 1050.0 * 0.05
+    for k, vk in zip(classes, v, strict=True):
+        weight = (k.rho_particle - rho_s) * 9.81 / (k.rho_particle * alpha_f)
+        assert k.drag(vk, sum(c), k.mu_fluid) * vk == pytest.approx(weight, rel=1e-10)
+    # 1050 kg/m^3 is lighter than this suspension (1313 kg/m^3): that class rises
+    assert v[2] < 0 < v[0] < v[1]
+    # no net volume flux relative to the slurry: sum C_i W_i + alpha_f W_f = 0 with the
+    # fluid's W_f = -sum_j C_j v_j
+    w = class_velocities(classes, c)
+    assert float(np.dot(c, w)) == pytest.approx(alpha_f * float(np.dot(c, v)), rel=1e-12)
+
+
+def test_settling_stops_for_every_class_at_packing_of_the_total():
+    classes = _mixture((1.5e-4, 2650.0), (3e-4, 2650.0))
+    assert np.all(class_velocities(classes, [0.3, 0.3]) == 0.0)
+    assert np.all(class_velocities(classes, [0.2, 0.2]) > 0.0)
+
+
+def test_cxx_class_closure_agrees_with_python_within_1e10(toolchain, tmp_path):
+    classes = [(2e-4, 2650.0), (4e-4, 3300.0), (3e-4, 1050.0)]
+    entries = (
+        "proppantClasses { "
+        + " ".join(
+            f"k{i} {{ dParticle {d!r}; rhoParticle {rho!r}; }}"
+            for i, (d, rho) in enumerate(classes)
+        )
+        + " }"
+    )
+    rows = [(0.0, 0.0, 0.0), (0.1, 0.1, 0.05), (0.01, 0.3, 0.0), (0.2, 0.2, 0.17), (0.3, 0.2, 0.1)]
+    text = "(" + " ".join("(" + " ".join(map(repr, r)) + ")" for r in rows) + ")"
+    table = run_closure_table(toolchain, tmp_path, entries, "-classConcentrations", text)
+    python = _mixture(*classes)
+    assert table.shape == (len(rows), 9)
+    for row, c in zip(table, rows, strict=True):
+        assert np.allclose(row[:3], c)
+        assert np.allclose(row[3:6], class_slips(python, c), rtol=1e-10, atol=1e-15)
+        assert np.allclose(row[6:], class_velocities(python, c), rtol=1e-10, atol=1e-15)
+
+
+# -- the case file ----------------------------------------------------------------------------
+
+BIDISPERSE = """
+reynolds = 1000
+[parameters]
+cellsX = 30
+cellsY = 8
+endTime = 0.3
+writeInterval = 0.1
+[[proppants]]
+name = "fine"
+diameter = 1.5e-4
+density = 2650
+fraction = 0.25
+[[proppants]]
+name = "coarse"
+diameter = 3e-4
+density = 2650
+fraction = 0.75
+"""
+
+
+def _case_file(tmp_path, text=BIDISPERSE, name="bi.toml"):
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def test_a_case_file_carries_classes_and_the_mixture_parameters(tmp_path):
+    case = load_case(_case_file(tmp_path))
+    assert [c.name for c in case.proppants] == ["fine", "coarse"]
+    assert case.value("dParticle") == 3e-4
+    assert case.value("rhoParticle") == pytest.approx(2650.0)
+
+
+@pytest.mark.parametrize(
+    ("change", "words"),
+    [
+        (("fraction = 0.75", "fraction = 0.7"), ["sum to 0.95", "must sum to 1"]),
+        (("diameter = 3e-4", "diameter = 3.0"), ["diameter = 3.0", "outside", "m"]),
+        (
+            ("density = 2650\nfraction = 0.75", "density = -1\nfraction = 0.75"),
+            ["density", "outside"],
+        ),
+        (('name = "coarse"', 'name = "fine"'), ["names must differ"]),
+        (('name = "coarse"', 'name = "co arse"'), ["name", "letter"]),
+        (("[parameters]", "[parameters]\ndParticle = 2e-4"), ["dParticle", "own diameter"]),
+        (("fraction = 0.25", "fraction = 0.25\ncolour = 1"), ["unknown keys", "colour"]),
+    ],
+)
+def test_bad_classes_are_refused_naming_the_field(tmp_path, change, words):
+    text = BIDISPERSE.replace(*change)
+    assert text != BIDISPERSE
+    with pytest.raises(HarnessError) as err:
+        load_case(_case_file(tmp_path, text)).validate(("concentration",))
+    for word in words:
+        assert word in str(err.value)
+
+
+def test_one_class_alone_is_refused():
+    case = paper_case(1000)
+    with pytest.raises(HarnessError, match="one class is the default proppant"):
+        case.set_classes([FINE])
+
+
+def test_mppic_refuses_classes_rather_than_running_one_size(tmp_path):
+    case = load_case(_case_file(tmp_path))
+    with pytest.raises(HarnessError, match="only the concentration method"):
+        render_case(case, "mppic", tmp_path / "mppic")
+
+
+def test_class_fields_render_with_the_total_and_the_shares(tmp_path):
+    case = load_case(_case_file(tmp_path))
+    dest = render_case(case, "concentration", tmp_path / "run")
+    params = (dest / "constant" / "caseParameters").read_text()
+    assert "proppantClasses" in params and "fineFraction        0.25;" in params
+    fine = (dest / "0.orig" / "C.fine").read_text()
+    assert "object      C.fine;" in fine and "$fineFraction" in fine
+    assert "C.coarse" in (dest / "system" / "setFieldsDict").read_text()
+    # the total keeps its own conditions
+    assert "$inletConcentration" in (dest / "0.orig" / "C").read_text()
+
+
+def test_the_classes_check_parses_concentrations():
+    classes, total = parse_class_concentrations("1e-4:2650:0.1,2e-4:3000:0.3")
+    assert total == pytest.approx(0.4)
+    assert [c.fraction for c in classes] == pytest.approx([0.25, 0.75])
+    for bad, word in (("1e-4:2650:0.1", "two or more"), ("1e-4:2650,2e-4:1:1", "diameter:density")):
+        with pytest.raises(HarnessError, match=word):
+            parse_class_concentrations(bad)
+
+
+# -- the concentration method with classes ----------------------------------------------------
+
+
+def _inventory(case_dir, name, field):
+    grid = read_grid(case_dir)
+    return float(np.sum(read_field(case_dir, name, field, grid)) * grid.dx * grid.dy)
+
+
+def test_the_slot_injects_each_class_its_share_and_an_edited_share_carries_through(tmp_path):
+    case = load_case(_case_file(tmp_path))
+    dest = render_case(case, "concentration", tmp_path / "run")
+    assert subprocess.run(["./Allrun"], cwd=dest, capture_output=True).returncode == 0
+    last = time_names(dest)[-1]
+    fine, coarse = (_inventory(dest, last, f) for f in ("C.fine", "C.coarse"))
+    total = _inventory(dest, last, "C")
+    assert total > 0
+    assert fine / total == pytest.approx(0.25, rel=1e-6)
+    assert fine + coarse == pytest.approx(total, rel=1e-8)
+    # the user edits the shares in caseParameters and reruns with plain OpenFOAM
+    params = dest / "constant" / "caseParameters"
+    text = params.read_text()
+    text = text.replace("fineFraction        0.25;", "fineFraction        0.6;")
+    text = text.replace("coarseFraction      0.75;", "coarseFraction      0.4;")
+    params.write_text(text)
+    subprocess.run(["./Allclean"], cwd=dest, check=True, capture_output=True)
+    assert subprocess.run(["./Allrun"], cwd=dest, capture_output=True).returncode == 0
+    fine = _inventory(dest, last, "C.fine")
+    assert fine / _inventory(dest, last, "C") == pytest.approx(0.6, rel=1e-6)
+
+
+@pytest.mark.parametrize(
+    ("viscosity", "mixture"),
+    [(1e-3, "1.5e-4:2650:0.1,3e-4:2650:0.1"), (1e-2, "3e-4:2650:0.15,3e-4:3300:0.1")],
+)
+def test_closed_column_classes_settle_at_their_slips_and_layer_in_order(
+    tmp_path, monkeypatch, viscosity, mixture
+):
+    monkeypatch.setattr(class_settling, "CELLS_Y", 50)
+    classes, total = parse_class_concentrations(mixture)
+    result = class_settling.run("concentration", tmp_path, classes, total, viscosity)
+    out = result.to_json()
+    assert out["buoyancy"] == "suspension" and len(out["classes"]) == 2
+    for entry in out["classes"]:
+        assert entry["rel_error"] <= 0.02, entry
+        assert entry["mass_rel_error"] <= 1e-3, entry
+    assert out["layers_in_order"] and result.passed
+    # the faster class (the coarser, or the denser) lies lower in the bed
+    fast, slow = sorted(out["classes"], key=lambda e: -e["expected"])
+    assert fast["bed_centre_height"] < slow["bed_centre_height"]
+
+
+def test_verify_settling_classes_json_and_wrong_input(tmp_path):
+    base = [sys.executable, "-m", "harness", "verify", "settling"]
+    done = subprocess.run(
+        [*base, "--classes", "3e-4:2650:0.3,3e-4:2650:0.3", "--out", str(tmp_path / "a")],
+        capture_output=True, text=True,
+    )  # fmt: skip
+    assert done.returncode != 0 and "sum to 0.6" in done.stderr
+    done = subprocess.run(
+        [*base, "--classes", "3e-4:2650:0.1,3e-4:2650:0.1", "--method", "mppic"],
+        capture_output=True, text=True,
+    )  # fmt: skip
+    assert done.returncode == 2 and "concentration method only" in done.stderr
+    done = subprocess.run(
+        [*base, "--classes", "3e-4:2650:0.1,3e-4:2650:0.1", "--diameter", "1e-4"],
+        capture_output=True, text=True,
+    )  # fmt: skip
+    assert done.returncode == 2 and "--diameter and --classes" in done.stderr
+    assert not (tmp_path / "a").exists()
