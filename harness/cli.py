@@ -712,12 +712,10 @@ def _verify_options(args: argparse.Namespace) -> dict[str, float | str]:
             f"= {packing:g}) the particles pack rather than settle"
         )
     if "classes" in options:
+        from .case.proppants import check_classes
+
         classes, total = _classes(options)
-        if args.method != "concentration":
-            raise UsageError(
-                "--classes runs the concentration method only (MP-PIC does not carry "
-                "proppant classes yet)"
-            )
+        check_classes(classes, "--classes")
         for flag in ("diameter", "concentration"):
             if flag in options:
                 raise UsageError(f"--{flag} and --classes: the classes give each its own")

@@ -16,7 +16,7 @@ from harness.case.render import render_case
 from harness.checks.verify import class_settling
 from harness.closures import Closures, class_closures, class_slips, class_velocities
 from harness.errors import HarnessError
-from harness.results.fields import read_field, read_grid, time_names
+from harness.results.fields import read_cloud, read_field, read_grid, time_names
 
 FINE = ProppantClass("fine", 1.5e-4, 2650.0, 0.5)
 COARSE = ProppantClass("coarse", 3e-4, 2650.0, 0.5)
@@ -149,10 +149,28 @@ def test_one_class_alone_is_refused():
         case.set_classes([FINE])
 
 
-def test_mppic_refuses_classes_rather_than_running_one_size(tmp_path):
+def test_mppic_injects_each_class_with_its_grain_and_density(tmp_path):
     case = load_case(_case_file(tmp_path))
-    with pytest.raises(HarnessError, match="only the concentration method"):
-        render_case(case, "mppic", tmp_path / "mppic")
+    case.set("initialConcentration", 0.05)
+    dest = render_case(case, "mppic", tmp_path / "mppic")
+    cloud = (dest / "constant" / "kinematicCloudProperties").read_text()
+    for name in ("fine", "coarse"):
+        assert f"inlet_{name}" in cloud and f"initial0_{name}" in cloud
+        assert f"rhoParticle     ${name}Density;" in cloud
+        assert f"scale       ${name}Fraction;" in cloud
+    assert "suspensionBuoyancy" in cloud and "referenceDiameter" in cloud
+    assert "patchInjection" not in cloud  # the whole-wall inlet is a portInjection per class
+    assert subprocess.run(["./Allrun"], cwd=dest, capture_output=True).returncode == 0
+    last = time_names(dest)[-1]
+    parcels = read_cloud(dest, last)
+    total = parcels.particle_volume()
+    # the balance file's mass in the slot (both classes 2650 kg/m^3) is the parcels'
+    balance = np.loadtxt(dest / "postProcessing" / "proppantBalance" / "0" / "proppantBalance.dat")
+    assert balance[-1, 1] / 2650.0 == pytest.approx(total, rel=1e-5)
+    for k in case.proppants:
+        mine = parcels.subset(parcels.of_class(k.diameter, k.density))
+        assert mine.particle_volume() / total == pytest.approx(k.fraction, rel=0.02)
+        assert len(mine.ids) > 100
 
 
 def test_class_fields_render_with_the_total_and_the_shares(tmp_path):
@@ -213,7 +231,7 @@ def test_the_slot_injects_each_class_its_share_and_an_edited_share_carries_throu
 def test_closed_column_classes_settle_at_their_slips_and_layer_in_order(
     tmp_path, monkeypatch, viscosity, mixture
 ):
-    monkeypatch.setattr(class_settling, "CELLS_Y", 50)
+    monkeypatch.setitem(class_settling.CELLS_Y, "concentration", 50)
     classes, total = parse_class_concentrations(mixture)
     result = class_settling.run("concentration", tmp_path, classes, total, viscosity)
     out = result.to_json()
@@ -227,10 +245,26 @@ def test_closed_column_classes_settle_at_their_slips_and_layer_in_order(
     assert fast["bed_centre_height"] < slow["bed_centre_height"]
 
 
+@pytest.mark.parametrize("mixture", ["4e-4:2650:0.15,4e-4:3300:0.1"])
+def test_mppic_classes_settle_at_the_closures_slips_and_layer_in_order(
+    tmp_path, monkeypatch, mixture
+):
+    """Two densities: without the suspension's buoyancy (SuspensionBuoyancyForce) the
+    slips missed the closure by 3.3 % and 5.1 %; with it, 1.0 % each."""
+    monkeypatch.setattr(class_settling, "MIN_WINDOW", 1.0)
+    monkeypatch.setattr(class_settling, "CLEARING", 1.0)
+    classes, total = parse_class_concentrations(mixture)
+    out = class_settling.run("mppic", tmp_path, classes, total, 1e-3).to_json()
+    for entry in out["classes"]:
+        assert entry["rel_error"] <= 0.03, entry
+        assert entry["mass_rel_error"] <= 5e-3, entry
+    assert out["layers_in_order"] and out["passed"]
+
+
 def test_verify_settling_classes_json_and_wrong_input(tmp_path):
     base = [sys.executable, "-m", "harness", "verify", "settling"]
     done = subprocess.run(
-        [*base, "--classes", "3e-4:2650:0.3,3e-4:2650:0.3", "--out", str(tmp_path / "a")],
+        [*base, "--classes", "3e-4:2650:0.3,2e-4:2650:0.3", "--out", str(tmp_path / "a")],
         capture_output=True, text=True,
     )  # fmt: skip
     assert done.returncode != 0 and "sum to 0.6" in done.stderr
@@ -238,9 +272,9 @@ def test_verify_settling_classes_json_and_wrong_input(tmp_path):
         [*base, "--classes", "3e-4:2650:0.1,3e-4:2650:0.1", "--method", "mppic"],
         capture_output=True, text=True,
     )  # fmt: skip
-    assert done.returncode == 2 and "concentration method only" in done.stderr
+    assert done.returncode != 0 and "same diameter and density" in done.stderr
     done = subprocess.run(
-        [*base, "--classes", "3e-4:2650:0.1,3e-4:2650:0.1", "--diameter", "1e-4"],
+        [*base, "--classes", "3e-4:2650:0.1,2e-4:2650:0.1", "--diameter", "1e-4"],
         capture_output=True, text=True,
     )  # fmt: skip
     assert done.returncode == 2 and "--diameter and --classes" in done.stderr

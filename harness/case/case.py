@@ -195,12 +195,6 @@ class Case:
             raise HarnessError("a case is either closed or periodic, not both")
         self._check_regions()
         check_classes(self.proppants)
-        if self.proppants and "mppic" in (methods or KEYS):
-            raise HarnessError(
-                "proppant classes ([[proppants]]): only the concentration method carries "
-                "them so far; MP-PIC's classes are not built yet (run with --method "
-                "concentration)"
-            )
         check_ports(self)
         check_stages(self)
         check_aperture(self, methods)

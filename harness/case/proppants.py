@@ -6,8 +6,9 @@ density and its share of the proppant volume; the share applies to the slurry ev
 injects and to the initial suspension (initialConcentration and the regions give the
 total, each class its share of it). In caseParameters a class is a sub-dictionary of
 `proppantClasses` (its dParticle and rhoParticle, checked by the solvers against the
-registry's ranges) and a macro `<name>Fraction` that the fields' conditions scale the
-total by, so that an edit there carries through a rerun.
+registry's ranges) that takes its values from the macros `<name>Diameter`,
+`<name>Density` and `<name>Fraction`, which the fields' conditions and MP-PIC's injections
+read too, so that an edit there carries through a rerun.
 
 The fields of a class (unit, range, meaning) are declared once, in CLASS_FIELDS: the
 diameter and the density take the registry's dParticle and rhoParticle ranges.
@@ -26,6 +27,8 @@ from .parameters import PARAMETERS, Spec
 #: A class name is a field-name suffix (C.<name>) and a macro prefix (<name>Fraction).
 CLASS_NAME = re.compile(r"[A-Za-z][A-Za-z0-9]{0,31}")
 MAX_CLASSES = 8
+#: caseParameters' macros of a class: <name>Diameter, <name>Density, <name>Fraction.
+MACRO_SUFFIXES = ("Diameter", "Density", "Fraction")
 #: The total may differ from 1 by this much (fractions written with 12 digits).
 FRACTION_SUM_TOLERANCE = 1e-9
 
@@ -155,11 +158,18 @@ def check_classes(classes: list[ProppantClass], where: str = "proppants") -> Non
     if len(set(names)) != len(names):
         raise HarnessError(f"{where}: class names must differ: {names}")
     for name in names:
-        if f"{name}Fraction" in PARAMETERS:
-            raise HarnessError(
-                f"{where}: class name {name!r} would make the macro {name}Fraction, a "
-                "parameter's name; choose another"
-            )
+        for macro in (f"{name}{suffix}" for suffix in MACRO_SUFFIXES):
+            if macro in PARAMETERS:
+                raise HarnessError(
+                    f"{where}: class name {name!r} would make the macro {macro}, a "
+                    "parameter's name; choose another"
+                )
+    kinds = [(c.diameter, c.density) for c in classes]
+    if len(set(kinds)) != len(kinds):
+        raise HarnessError(
+            f"{where}: two classes have the same diameter and density; they are one "
+            "proppant (MP-PIC tells its classes apart by their grains)"
+        )
     total = sum(c.fraction for c in classes)
     if abs(total - 1.0) > FRACTION_SUM_TOLERANCE:
         raise HarnessError(

@@ -78,6 +78,37 @@ def template_ports(case: Case) -> list[dict[str, Any]]:
     return ports
 
 
+def class_inlets(case: Case, ports: list[dict[str, Any]]) -> list[dict[str, str]]:
+    """MP-PIC's inlets of a case with proppant classes (one portInjection per inlet and
+    class): each inlet's patch, its slurry flow and concentration as caseParameters
+    text, and the parcel basis (the concentration a parcel's particle count is for). The
+    paper's whole-wall inlet is one of them; without classes there are none (ports use
+    their own portInjection, the paper's inlet OpenFOAM's patchInjection)."""
+    if not case.proppants or case.closed:
+        return []
+    if case.ports:
+        return [
+            {
+                "name": p["name"],
+                "flow": f"${p['name']}Flow",
+                "concentration": f"${p['name']}Concentration",
+                "basis": p["basis"],
+            }
+            for p in ports
+            if p["inlet"] and p["injects"]
+        ]
+    if case.parameters["inletConcentration"] <= 0:
+        return []
+    return [
+        {
+            "name": "inlet",
+            "flow": "#eval{ $inletVelocity*$height*$aperture }",
+            "concentration": "$inletConcentration",
+            "basis": "$inletConcentration",
+        }
+    ]
+
+
 def initial_parcel_groups(case: Case) -> list[dict]:
     """The MP-PIC method's initial parcels: k x k parcels per cell (k^2 ~ parcelsPerCell)
     at mid-aperture, each placed at random inside its own sub-cell (a seeded jitter: on a
@@ -236,6 +267,7 @@ def render_case(case: Case, method: str, dest: Path, toolchain: Toolchain | None
         "aperture_table_source": _table_source(case),
         "proppant_class": None,
     }
+    context["class_inlets"] = class_inlets(case, context["ports"])
     context["initial_field_text"] = initial_field_text(case)
     dest.mkdir(parents=True, exist_ok=True)
     for rel, src in _sources(method).items():

@@ -138,10 +138,28 @@ class Cloud:
     n_particle: np.ndarray
     diameter: np.ndarray
     ids: np.ndarray  # origId: follows a parcel from one written time to the next
+    density: np.ndarray  # rho [kg/m3]: a proppant class's, with several
 
     def particle_volume(self) -> float:
         """Total particle volume [m3] carried by the parcels."""
         return float(np.sum(self.n_particle * np.pi / 6 * self.diameter**3))
+
+    def of_class(self, diameter: float, density: float) -> np.ndarray:
+        """Which parcels are of the proppant class with this diameter and density (the
+        reader gives them in single precision: matched to 1e-5)."""
+        return np.isclose(self.diameter, diameter, rtol=1e-5, atol=0) & np.isclose(
+            self.density, density, rtol=1e-5, atol=0
+        )
+
+    def subset(self, mask: np.ndarray) -> Cloud:
+        return Cloud(
+            self.positions[mask],
+            self.velocities[mask],
+            self.n_particle[mask],
+            self.diameter[mask],
+            self.ids[mask],
+            self.density[mask],
+        )
 
 
 def read_cloud(case_dir: Path, time: str, cloud: str = "kinematicCloud") -> Cloud:
@@ -158,7 +176,12 @@ def read_cloud(case_dir: Path, time: str, cloud: str = "kinematicCloud") -> Clou
         reader.reader.SetPatchArrayStatus(name, int(name == f"lagrangian/{cloud}"))
     blocks = reader.read()
     empty = Cloud(
-        np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0), np.zeros(0), np.zeros(0, dtype=int)
+        np.zeros((0, 3)),
+        np.zeros((0, 3)),
+        np.zeros(0),
+        np.zeros(0),
+        np.zeros(0, dtype=int),
+        np.zeros(0),
     )
     # a MultiBlock's `in` looks at its blocks, not at their names
     if "lagrangian" not in blocks.keys() or blocks["lagrangian"] is None:  # noqa: SIM118
@@ -172,4 +195,5 @@ def read_cloud(case_dir: Path, time: str, cloud: str = "kinematicCloud") -> Clou
         np.asarray(data["nParticle"], dtype=float),
         np.asarray(data["d"], dtype=float),
         np.asarray(data["origId"], dtype=np.int64),
+        np.asarray(data["rho"], dtype=float),
     )

@@ -3,23 +3,23 @@
 mixture, the multi-class closure (closures.class_slips: Wen-Yu drag at the total fluid
 fraction against the class's buoyant weight in the suspension, "buoyancy": "suspension").
 
-- The slip of each class: in the closed column the slurry is at rest, so class i crosses
-  a fixed level inside the still-mixed suspension at W_i = v_i - sum_j C_j v_j; its amount
-  above the column's mid-height falls at C_i0 W_i. The slope of that amount over the
-  measurement window (while the mixed suspension covers the mid-height: the fastest
-  class's clearing front above and the sediment below have not reached it) gives the
-  measured W_i, and the slips follow exactly, v_i = W_i + sum_j C_j W_j / (1 - C).
-- The mass of each class, start against end (0.1 %).
+- The slip of each class: in the closed column the slurry is at rest, so class i moves
+  through the still-mixed suspension at W_i = v_i - sum_j C_j v_j. Concentration method:
+  its amount above mid-height falls at C_i0 W_i while the mixed suspension covers
+  mid-height (the fastest class's clearing front above and the sediment below have not
+  reached it); the slope over the measurement window gives W_i. MP-PIC: the mean
+  displacement rate of the class's parcels in cells whose particle fraction is within
+  2 % of C0 (settling.SUSPENSION_BAND), followed by origId between written times. The
+  slips follow exactly, v_i = W_i + sum_j C_j W_j / (1 - C).
+- The mass of each class, start against end (0.1 % concentration, 0.5 % MP-PIC).
 - The layers: the run goes on until the slowest class has settled; in the bed, the class
   that settles faster in the mixture lies lower (its centre of mass below the other's).
-
-Only the concentration method carries classes so far; MP-PIC's classes are issue 18's
-next step.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -28,17 +28,20 @@ import numpy as np
 from ...case.proppants import ProppantClass
 from ...closures import Closures, class_closures, class_slips, class_velocities
 from ...errors import HarnessError
-from ...results.fields import read_field, read_grid, time_names
+from ...results.fields import Cloud, read_cloud, read_field, read_grid, time_names
 from .core import CheckResult, base_case, run_check_case
+from .settling import PARCELS_PER_CELL, SUSPENSION_BAND
 
-TOLERANCE = {"concentration": 0.02}
-MASS_TOLERANCE = {"concentration": 1e-3}
-CELLS_Y = 100
-MIN_HEIGHT = 0.02  # m
+TOLERANCE = {"concentration": 0.02, "mppic": 0.03}
+MASS_TOLERANCE = {"concentration": 1e-3, "mppic": 5e-3}
+#: Cells up the column (MP-PIC: one column of them, as settling.column_case).
+CELLS_Y = {"concentration": 100, "mppic": 40}
+CELLS_X = {"concentration": 2, "mppic": 1}
+MIN_HEIGHT = {"concentration": 0.02, "mppic": 0.05}  # m
 #: The mixed suspension must cover mid-height for at least this long [s].
 MIN_WINDOW = 2.0
 #: The measurement window, fractions of the time the mixed suspension covers mid-height.
-WINDOW = (0.1, 0.8)
+WINDOW = {"concentration": (0.1, 0.8), "mppic": (0.2, 0.6)}
 #: Sediment growth over the flux into it, so that its estimate errs on the early side.
 BED_MARGIN = 2.0
 MAX_DELTA_T = 5e-3
@@ -63,6 +66,7 @@ def column_case(
     case = base_case("class-settling")
     case.closed = True
     case.set("muFluid", viscosity)
+    case.set("parcelsPerCell", PARCELS_PER_CELL)
     case.set_classes(classes)
     closures = Closures.from_dictionary(case.parameters)
     c0, _v, w = _expected(closures, classes, total)
@@ -71,17 +75,20 @@ def column_case(
     packing = case.value("closePacking")
     bed_rise = BED_MARGIN * float(np.sum(c0 * np.maximum(w, 0))) / max(packing - total, 1e-3)
     # the mixed suspension covers mid-height for H/2 / max(fastest, bed rise)
-    height = max(MIN_HEIGHT, 2 * MIN_WINDOW * max(fastest, bed_rise))
+    grains = 2 * max(k.diameter for k in classes) * CELLS_Y[method]  # MP-PIC: 2 a cell
+    floor = max(MIN_HEIGHT[method], grains if method == "mppic" else 0.0)
+    height = max(floor, 2 * MIN_WINDOW * max(fastest, bed_rise))
     covered = 0.5 * height / max(fastest, bed_rise)
     end = covered + CLEARING * height / slowest
-    dy = height / CELLS_Y
+    dy = height / CELLS_Y[method]
     dt = min(0.2 * dy / (1.5 * fastest), MAX_DELTA_T)
-    window = (WINDOW[0] * covered, WINDOW[1] * covered)
+    start, stop = WINDOW[method]
+    window = (start * covered, stop * covered)
     for entry, value in (
         ("height", height),
         ("length", height / 5),
-        ("cellsX", 2),
-        ("cellsY", CELLS_Y),
+        ("cellsX", CELLS_X[method]),
+        ("cellsY", CELLS_Y[method]),
         ("initialConcentration", total),
         ("inletConcentration", 0.0),
         ("inletVelocity", 0.0),
@@ -96,50 +103,34 @@ def column_case(
 def run(
     method: str, workdir: Path, classes: list[ProppantClass], total: float, viscosity: float = 1e-3
 ) -> CheckResult:
-    if method != "concentration":
-        raise HarnessError(
-            "verify settling --classes runs the concentration method only: MP-PIC does not "
-            "carry proppant classes yet"
-        )
     case, times = column_case(method, viscosity, classes, total)
     closures = Closures.from_dictionary(case.parameters)
     c0, v_expected, w_expected = _expected(closures, classes, total)
     case_dir = run_check_case(case, method, workdir)
-
-    grid = read_grid(case_dir)
-    upper = grid.y >= grid.height / 2
     names = time_names(case_dir)
     lo, hi = times["window"]
     in_window = [n for n in names if lo <= float(n) <= hi + 1e-9]
     if len(in_window) < 3:
         raise HarnessError(f"class settling: only {len(in_window)} written times in the window")
-
-    def profile(name: str, k: ProppantClass) -> np.ndarray:
-        return read_field(case_dir, name, k.field, grid).mean(axis=1)
-
-    slopes = []
-    for k in classes:
-        amounts = [float(np.sum(profile(n, k)[upper]) * grid.dy) for n in in_window]
-        slope = float(np.polyfit([float(n) for n in in_window], amounts, 1)[0])
-        slopes.append(-slope / (k.fraction * total))
-    w_measured = np.array(slopes)
+    measure = _from_fields if method == "concentration" else _from_parcels
+    w_measured, amounts = measure(case_dir, classes, total, in_window)
     v_measured = w_measured + float(c0 @ w_measured) / (1 - total)
 
-    # mass of each class, first against last written time
-    first, last = names[0], names[-1]
+    # (MP-PIC's initial parcels enter in the first step: time 0 has none)
+    first = names[1] if method == "mppic" else names[0]
+    last = names[-1]
     mass_errors = []
-    for k in classes:
-        m0 = float(np.sum(profile(first, k)))
-        m1 = float(np.sum(profile(last, k)))
-        mass_errors.append(abs(m1 - m0) / m0)
-    # the layers of the bed: centre of mass of each class in the bed cells
-    packing = case.value("closePacking")
-    total_end = sum(profile(last, k) for k in classes)
-    bed = total_end >= BED_FRACTION * packing
     centres = []
+    packing = case.value("closePacking")
     for k in classes:
-        c = profile(last, k)
-        weight = np.where(bed, c, 0.0)
+        m0, m1 = amounts(first, k).sum(), amounts(last, k).sum()
+        mass_errors.append(float(abs(m1 - m0) / m0))
+    # the layers of the bed: each class's centre of mass in the bed's cells
+    grid = read_grid(case_dir)
+    volume = grid.dx * grid.dy * case.value("aperture")
+    bed = sum(amounts(last, k) for k in classes) / volume >= BED_FRACTION * packing
+    for k in classes:
+        weight = np.where(bed, amounts(last, k), 0.0)
         centres.append(
             float(np.sum(weight * grid.y) / np.sum(weight)) if weight.any() else math.nan
         )
@@ -201,3 +192,84 @@ def run(
     )
     result.passed = bool(all(e["passed"] for e in entries) and layered)
     return result
+
+
+#: A class's proppant volume per row of cells (bottom to top) at a written time [m3]
+Amounts = Callable[[str, ProppantClass], np.ndarray]
+
+
+def _from_fields(
+    case_dir: Path, classes: list[ProppantClass], total: float, window: list[str]
+) -> tuple[np.ndarray, Amounts]:
+    """The concentration method: W_i from the fall of the class's amount above
+    mid-height."""
+    grid = read_grid(case_dir)
+    upper = grid.y >= grid.height / 2
+    aperture = float(read_field(case_dir, window[0], "aperture", grid).mean())
+
+    def amounts(name: str, k: ProppantClass) -> np.ndarray:
+        c = read_field(case_dir, name, k.field, grid)
+        return np.asarray(c.sum(axis=1) * grid.dx * grid.dy * aperture)
+
+    w = []
+    area = grid.nx * grid.dx * aperture
+    for k in classes:
+        above = [float(amounts(n, k)[upper].sum()) / area for n in window]
+        slope = float(np.polyfit([float(n) for n in window], above, 1)[0])
+        w.append(-slope / (k.fraction * total))
+    return np.array(w), amounts
+
+
+def _from_parcels(
+    case_dir: Path, classes: list[ProppantClass], total: float, window: list[str]
+) -> tuple[np.ndarray, Amounts]:
+    """MP-PIC: W_i from the displacement of the class's parcels in the uniform
+    suspension between consecutive written times."""
+    grid = read_grid(case_dir)
+    clouds: dict[str, Cloud] = {}
+
+    def cloud(name: str) -> Cloud:  # cached per time
+        if name not in clouds:
+            clouds[name] = read_cloud(case_dir, name)
+        return clouds[name]
+
+    def amounts(name: str, k: ProppantClass) -> np.ndarray:
+        c = cloud(name).subset(cloud(name).of_class(k.diameter, k.density))
+        iy = np.clip((c.positions[:, 1] / grid.dy).astype(int), 0, grid.ny - 1)
+        volume = c.n_particle * np.pi / 6 * c.diameter**3
+        return np.bincount(iy, weights=volume, minlength=grid.ny)
+
+    w = []
+    for k in classes:
+        rates = []
+        previous = None
+        for name in window:
+            every = cloud(name)
+            ix = np.clip((every.positions[:, 0] / grid.dx).astype(int), 0, grid.nx - 1)
+            iy = np.clip((every.positions[:, 1] / grid.dy).astype(int), 0, grid.ny - 1)
+            alpha = read_field(case_dir, name, "alphaP", grid)[iy, ix]
+            uniform = np.abs(alpha - total) <= SUSPENSION_BAND * total
+            mine = uniform & every.of_class(k.diameter, k.density)
+            if previous is not None:
+                t0, start = previous
+                dy = [
+                    y - start[i]
+                    for i, y in zip(
+                        every.ids[mine].tolist(), every.positions[mine, 1].tolist(), strict=True
+                    )
+                    if i in start
+                ]
+                if dy:
+                    rates.append(float(np.mean(dy)) / (float(name) - t0))
+            previous = (
+                float(name),
+                dict(zip(every.ids[mine].tolist(), every.positions[mine, 1].tolist(), strict=True)),
+            )
+        if not rates:
+            raise HarnessError(
+                f"class settling: no parcel of class {k.name} sits in a cell within "
+                f"{SUSPENSION_BAND:.0%} of the initial concentration {total:g} during the "
+                f"measurement window ({case_dir}); raise parcelsPerCell"
+            )
+        w.append(-float(np.mean(rates)))
+    return np.array(w), amounts

@@ -64,6 +64,7 @@ Foam::PortInjection<CloudType>::PortInjection
     flowRate_(owner.db().time(), "flowRate", this->coeffDict()),
     concentration_(owner.db().time(), "concentration", this->coeffDict()),
     parcelVolume_(0),
+    density_(this->coeffDict()),
     inwardPerArea_(Zero),
     volumeDue_(0),
     integratedTo_(0),
@@ -113,6 +114,7 @@ Foam::PortInjection<CloudType>::PortInjection
     flowRate_(im.flowRate_),
     concentration_(im.concentration_),
     parcelVolume_(im.parcelVolume_),
+    density_(im.density_),
     inwardPerArea_(im.inwardPerArea_),
     volumeDue_(im.volumeDue_),
     integratedTo_(im.integratedTo_),
@@ -186,6 +188,7 @@ void Foam::PortInjection<CloudType>::setProperties
     PatchInjection<CloudType>::setProperties(parcelI, nParcels, time, parcel);
     const scalar now = this->owner().db().time().value();
     parcel.U() = inwardPerArea_*max(flowRate_.value(now), 0);
+    density_.apply(parcel);
 }
 
 

@@ -34,6 +34,7 @@ Usage (kinematicCloudProperties, injectionModels)
         nParticle       12.5;
         flowRate        1.26e-4;        // Function1 [m^3/s]
         concentration   0.07;           // Function1 [-]
+        rhoParticle     2650;           // optional: a proppant class's
         sizeDistribution { type fixedValue; fixedValueDistribution { value 4.5e-4; } }
         massTotal       0;
         SOI             0;
@@ -54,6 +55,7 @@ SourceFiles
 
 #include "PatchInjection.H"
 #include "TimeFunction1.H"
+#include "parcelDensity.H"
 
 namespace Foam
 {
@@ -71,6 +73,9 @@ class PortInjection
 
     //- Proppant volume of one parcel [m^3]
     scalar parcelVolume_;
+
+    //- The parcels' density (optional rhoParticle: a proppant class's)
+    parcelDensity density_;
 
     //- Inward unit normal over the patch's real area [1/m^2]
     vector inwardPerArea_;

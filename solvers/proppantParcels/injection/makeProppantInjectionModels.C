@@ -6,6 +6,7 @@
 
 #include "basicKinematicMPPICCloud.H"
 #include "PortInjection.H"
+#include "ProppantManualInjection.H"
 
 namespace Foam
 {
@@ -15,6 +16,17 @@ namespace Foam
     InjectionModel<proppantCloudType>::
         adddictionaryConstructorToTable<PortInjection<proppantCloudType>>
         addPortInjectionToTable_;
+
+    defineNamedTemplateTypeNameAndDebug
+    (
+        ProppantManualInjection<proppantCloudType>, 0
+    );
+    InjectionModel<proppantCloudType>::
+        adddictionaryConstructorToTable
+        <
+            ProppantManualInjection<proppantCloudType>
+        >
+        addProppantManualInjectionToTable_;
 }
 
 // ************************************************************************* //

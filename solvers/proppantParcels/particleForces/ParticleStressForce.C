@@ -28,6 +28,7 @@ Foam::ParticleStressForce<CloudType>::ParticleStressForce
     (
         this->coeffs().template getOrDefault<word>("fraction", "particleFraction")
     ),
+    rhoCloud_(owner.constProps().rho0()),
     delta_(mesh.nCells(), 0),
     gradTau_(mesh.nCells(), Zero),
     inverseBulkDensity_(mesh.nCells(), 0),
@@ -79,6 +80,7 @@ Foam::ParticleStressForce<CloudType>::ParticleStressForce
     maxCellFraction_(ps.maxCellFraction_),
     onsetWidth_(ps.onsetWidth_),
     fractionName_(ps.fractionName_),
+    rhoCloud_(ps.rhoCloud_),
     delta_(ps.delta_),
     gradTau_(ps.gradTau_),
     inverseBulkDensity_(ps.inverseBulkDensity_),
@@ -133,7 +135,7 @@ void Foam::ParticleStressForce<CloudType>::cacheFields(const bool store)
     gradTau_ = fvc::grad(tauP)().primitiveField();
 
     const scalar dt = mesh.time().deltaTValue();
-    const scalar rhoP = this->owner().constProps().rho0();
+    const scalar rhoP = rhoCloud_;
     forAll(theta, celli)
     {
         inverseBulkDensity_[celli] = 1/(max(theta[celli], SMALL)*rhoP);
@@ -224,6 +226,10 @@ Foam::forceSuSp Foam::ParticleStressForce<CloudType>::calcNonCoupled
     }
 
     vector a(-grad*inverseBulkDensity_[celli]);
+    if (p.rho() != rhoCloud_)
+    {
+        a *= rhoCloud_/p.rho();  // a proppant class's own density
+    }
     const scalar aMax = maxAcceleration_[celli];
     if (mag(a) > aMax)
     {

@@ -88,6 +88,10 @@ class ParticleStressForce
     //- Name of the particle fraction field on the mesh
     const word fractionName_;
 
+    //- The cloud's particle density rho0 [kg/m3]; a parcel of another
+    //  (a proppant class) scales its acceleration by rho0/rho_p
+    scalar rhoCloud_;
+
     //- Cell size in the solved directions [m]
     scalarField delta_;
 

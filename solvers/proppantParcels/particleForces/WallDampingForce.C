@@ -22,8 +22,16 @@ Foam::WallDampingForce<CloudType>::WallDampingForce
 :
     ParticleForce<CloudType>(owner, mesh, dict, typeName, true),
     rate_(this->coeffs().template get<scalar>("dampingRate")),
-    slot_(slotAperture::New(mesh))
+    slot_(slotAperture::New(mesh)),
+    dRef_(this->coeffs().template getOrDefault<scalar>("referenceDiameter", -1)),
+    rhoRef_(this->coeffs().template getOrDefault<scalar>("referenceDensity", -1))
 {
+    if ((dRef_ > 0) != (rhoRef_ > 0))
+    {
+        FatalIOErrorInFunction(this->coeffs())
+            << "referenceDiameter and referenceDensity go together (both > 0)"
+            << exit(FatalIOError);
+    }
     if (rate_ < 0)
     {
         FatalIOErrorInFunction(this->coeffs())
@@ -42,7 +50,9 @@ Foam::WallDampingForce<CloudType>::WallDampingForce
 :
     ParticleForce<CloudType>(df),
     rate_(df.rate_),
-    slot_(df.slot_)
+    slot_(df.slot_),
+    dRef_(df.dRef_),
+    rhoRef_(df.rhoRef_)
 {}
 
 
@@ -61,7 +71,19 @@ Foam::forceSuSp Foam::WallDampingForce<CloudType>::calcNonCoupled
     if (rate_ > 0 && dt > 0)
     {
         scalar rate = rate_;
-        if (!slot_.uniform())
+        if (dRef_ > 0)
+        {
+            // this parcel's own diameter and density (a proppant class)
+            const scalar d = p.d();
+            const scalar w =
+                slot_.uniform()
+              ? slot_.nominal()
+              : slot_.nominal()*slot_.ratio()[p.cell()];
+            rate *=
+                wallDragExcess(d/w)/wallDragExcess(dRef_/slot_.nominal())
+               *rhoRef_*sqr(dRef_)/(p.rho()*sqr(d));
+        }
+        else if (!slot_.uniform())
         {
             const scalar d = p.d();
             const scalar w = slot_.nominal()*slot_.ratio()[p.cell()];

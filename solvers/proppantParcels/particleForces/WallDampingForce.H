@@ -30,8 +30,14 @@ Description
     aperture; where the aperture varies (slotAperture) each parcel's rate
     is scaled by (f(d/w) - 1)/(f(d/aperture) - 1) of its cell's w.
 
+    With proppant classes (parcels of several diameters and densities) the
+    rate is given for referenceDiameter and referenceDensity (the case's
+    dParticle and rhoParticle) and each parcel's is scaled to its own d and
+    rho_p: by (f(d/w) - 1)/(f(dRef/aperture) - 1) rhoRef dRef^2/(rho_p d^2).
+
 Usage (kinematicCloudProperties, subModels.particleForces)
     wallDamping { dampingRate 2.7; }   // 1/tauW [1/s]
+    // classes: + referenceDiameter 3e-4; referenceDensity 2650;
 
 \*---------------------------------------------------------------------------*/
 
@@ -54,6 +60,11 @@ class WallDampingForce
 
     //- The slot's aperture (a mesh-level cache)
     const slotAperture& slot_;
+
+    //- The diameter and density dampingRate is for, when the parcels differ
+    //  (proppant classes); <= 0: every parcel's rate is dampingRate
+    const scalar dRef_;
+    const scalar rhoRef_;
 
     //- f(r) - 1 of Faxen's two-wall factor, r = d/w
     static scalar wallDragExcess(const scalar r);

@@ -8,6 +8,7 @@
 #include "WallDampingForce.H"
 #include "PackingBarrierForce.H"
 #include "ParticleStressForce.H"
+#include "SuspensionBuoyancyForce.H"
 
 namespace Foam
 {
@@ -27,6 +28,17 @@ namespace Foam
     ParticleForce<proppantCloudType>::
         adddictionaryConstructorToTable<ParticleStressForce<proppantCloudType>>
         addParticleStressForceToTable_;
+
+    defineNamedTemplateTypeNameAndDebug
+    (
+        SuspensionBuoyancyForce<proppantCloudType>, 0
+    );
+    ParticleForce<proppantCloudType>::
+        adddictionaryConstructorToTable
+        <
+            SuspensionBuoyancyForce<proppantCloudType>
+        >
+        addSuspensionBuoyancyForceToTable_;
 }
 
 // ************************************************************************* //
