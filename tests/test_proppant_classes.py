@@ -77,11 +77,13 @@ def test_cxx_class_closure_agrees_with_python_within_1e10(toolchain, tmp_path):
     text = "(" + " ".join("(" + " ".join(map(repr, r)) + ")" for r in rows) + ")"
     table = run_closure_table(toolchain, tmp_path, entries, "-classConcentrations", text)
     python = _mixture(*classes)
-    assert table.shape == (len(rows), 9)
+    assert table.shape == (len(rows), 12)
     for row, c in zip(table, rows, strict=True):
         assert np.allclose(row[:3], c)
         assert np.allclose(row[3:6], class_slips(python, c), rtol=1e-10, atol=1e-15)
-        assert np.allclose(row[6:], class_velocities(python, c), rtol=1e-10, atol=1e-15)
+        # the solver's slips (and so its velocities) come from its Re(Q) table
+        assert np.allclose(row[9:], row[3:6], rtol=1e-6, atol=1e-12)
+        assert np.allclose(row[6:9], class_velocities(python, c), rtol=1e-6, atol=1e-9)
 
 
 # -- the case file ----------------------------------------------------------------------------
@@ -279,3 +281,52 @@ def test_verify_settling_classes_json_and_wrong_input(tmp_path):
     )  # fmt: skip
     assert done.returncode == 2 and "--diameter and --classes" in done.stderr
     assert not (tmp_path / "a").exists()
+
+
+# -- where each class ends up: metrics, report ------------------------------------------------
+
+
+def test_class_metrics_split_the_bank_and_the_inventory():
+    from harness.results.classes import bank_composition, class_metrics
+    from harness.results.fields import Grid
+
+    grid = Grid(length=1.0, height=0.25, nx=4, ny=2, aperture=0.005)
+    fine = np.array([[0.1, 0.3, 0.5, 0.0], [0.05, 0.0, 0.0, 0.0]])
+    coarse = np.array([[0.5, 0.3, 0.1, 0.0], [0.0, 0.0, 0.0, 0.0]])
+    total = fine + coarse  # bottom row: three packed cells
+    out = class_metrics(total, {"fine": fine, "coarse": coarse}, grid, 0.6, 0.005)
+    cell = grid.cell_area * 0.005
+    assert out["fine.inventory"] == pytest.approx(0.95 * cell)
+    assert out["fine.bank_volume"] == pytest.approx(0.9 * cell)
+    assert out["fine.bank_share"] + out["coarse.bank_share"] == pytest.approx(1.0)
+    assert out["coarse.banked_fraction"] == pytest.approx(1.0)
+    # the coarse class banks nearer the inlet than the fine one
+    assert out["coarse.bank_centre_x"] < out["fine.bank_centre_x"]
+    shares = bank_composition(total, {"fine": fine, "coarse": coarse}, 0.6)
+    assert shares["share.fine"][:3] == pytest.approx([1 / 6, 0.5, 5 / 6])
+    assert np.isnan(shares["share.fine"][3])
+
+
+def test_a_classes_run_reports_where_each_class_ends_up(tmp_path):
+    import pandas as pd
+
+    path = _case_file(tmp_path)
+    out = tmp_path / "run"
+    done = subprocess.run(
+        [sys.executable, "-m", "harness", "run", "--case", str(path), "--out", str(out), "--quiet"],
+        capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    table = pd.read_csv(out / "results" / "metrics.csv")
+    assert table["label"].nunique() == 2  # both methods
+    for label in table["label"].unique():
+        final = table[table["label"] == label].iloc[-1]
+        fine, coarse = final["fine.inventory"], final["coarse.inventory"]
+        assert fine + coarse == pytest.approx(final["inventory"], rel=0.01)
+        assert fine / (fine + coarse) == pytest.approx(0.25, rel=0.05)
+    difference = pd.read_csv(out / "results" / "difference.csv")
+    assert {"fine.smoothed_mean_abs_difference", "coarse.mean_abs_difference"} <= set(difference)
+    profile = pd.read_csv(out / "results" / "bank_profile.csv")
+    assert {"share.fine", "share.coarse"} <= set(profile)
+    page = (out / "index.html").read_text()
+    assert "Proppant classes" in page and "its share of the bank" in page

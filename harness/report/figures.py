@@ -28,6 +28,9 @@ CAPTIONS = {
     "the 95 % confidence band of an ensemble's mean.",
     "bank_profile": "Bank height along the slot at each method's final time: steps, the bank "
     "cells per column; lines, the area-equivalent packed height.",
+    "bank_composition": "Proppant classes: each class's share of the bank along the slot at "
+    "each method's final time (solid: the first method, dashed: the second; a colour per "
+    "class).",
     "laboratory": "What slot experiments measure, against time: the bank's length along the "
     "bottom (solid), the bank's area (dashed) and the suspension's area (dotted), each over "
     "the slot's length or area (definitions under Metrics); open markers, a laboratory "
@@ -298,6 +301,35 @@ def draw_bank_profile(res: Results, path: Path) -> Path | None:
     return save(plt, fig, path)
 
 
+def draw_bank_composition(res: Results, path: Path) -> Path | None:
+    """Each class's share of the bank against x, per label (proppant classes only)."""
+    shares = [c for c in res.bank_profile.columns if str(c).startswith("share.")]
+    series = [(lb, res.rows_for(res.bank_profile, lb)) for lb in res.labels]
+    series = [(lb, df.sort_values("x")) for lb, df in series if not df.empty]
+    if not shares or not series:
+        return None
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(8, 3.2), layout="constrained")
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for k, (label, df) in enumerate(series):
+        for j, column in enumerate(shares):
+            ax.plot(
+                df["x"],
+                df[column],
+                "-" if k == 0 else "--",
+                color=colours[j % len(colours)],
+                label=f"{column.removeprefix('share.')}, {label}",
+            )
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("share of the bank [-]")
+    ax.set_ylim(0, 1)
+    if "length" in res.grid:
+        ax.set_xlim(0, float(res.grid["length"]))
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="small")
+    return save(plt, fig, path)
+
+
 def _final_time_suffix(res: Results, label: str) -> str:
     df = res.rows_for(res.metrics, label)
     return f", t = {fmt(df['time'].iloc[-1])} s" if not df.empty else ""
@@ -313,6 +345,7 @@ def draw_figures(res: Results, figures: Path) -> dict[str, Path]:
         "difference": draw_difference,
         "fronts": draw_fronts,
         "bank_profile": draw_bank_profile,
+        "bank_composition": draw_bank_composition,
         "laboratory": draw_laboratory,
     }
     drawn = {name: drawers[name](res, figures / f"{name}.png") for name in CAPTIONS}

@@ -77,6 +77,41 @@ def difference_table(res: Results) -> Table | None:
     return Table(header, [[fmt(last["time"])] + [_with_band(last, c) for c in DIFFERENCE_COLUMNS]])
 
 
+#: A proppant class's final-time metrics (results/classes.py) -> (pretty name, unit).
+CLASS_COLUMNS = {
+    "inventory": ("inventory", "m³"),
+    "banked_fraction": ("share of it in the bank", "-"),
+    "bank_share": ("its share of the bank", "-"),
+    "bank_centre_x": ("centre of its bank, x", "m"),
+}
+
+
+def class_table(res: Results) -> Table | None:
+    """Per proppant class and method, at the final time: where the class ends up; and the
+    methods' difference class by class."""
+    names = [str(k["name"]) for k in res.summary.get("proppant_classes") or []]
+    finals = {
+        lb: res.rows_for(res.metrics, lb).iloc[-1]
+        for lb in res.labels
+        if not res.rows_for(res.metrics, lb).empty
+    }
+    if not names or not finals:
+        return None
+    last = None if res.difference.empty else res.difference.sort_values("time").iloc[-1]
+    header = ["class", "quantity [unit]", *finals]
+    if last is not None:
+        header.append("method difference, mean |A - B| (3 x 3-averaged)")
+    rows = []
+    for name in names:
+        for j, (col, (pretty, unit)) in enumerate(CLASS_COLUMNS.items()):
+            row = [name if j == 0 else "", f"{pretty} [{unit}]"]
+            row += [_with_band(r, f"{name}.{col}") for r in finals.values()]
+            if last is not None:
+                row.append(fmt(last.get(f"{name}.smoothed_mean_abs_difference")) if j == 0 else "")
+            rows.append(row)
+    return Table(header, rows)
+
+
 def _meshes(res: Results) -> dict[str, str]:
     return {lb: f"{g['nx']} x {g['ny']}" for lb, g in res.grids.items()}
 
@@ -210,6 +245,19 @@ def sections(res: Results, figures: dict[str, Path]) -> list[Section]:
     if res.summary.get("definitions"):
         blocks.append(Definitions(dict(res.summary["definitions"])))
     out.append(Section("Metrics", blocks))
+
+    classes = class_table(res)
+    if classes is not None:
+        out.append(
+            Section(
+                "Proppant classes",
+                [
+                    Text("Where each class ends up, per method, at the final time:"),
+                    classes,
+                    *([figure("bank_composition")] if "bank_composition" in figures else []),
+                ],
+            )
+        )
 
     paper = paper_table(res)
     if paper:  # only the paper's own cases

@@ -14,6 +14,7 @@ from foamlib import FoamFile
 from ..case.methods import Method, by_solver
 from ..case.ports import injected_concentration, injects_proppant, inlets_from_parameters
 from ..errors import HarnessError
+from . import classes as proppant_classes
 from . import metrics
 from .fields import Grid, parameters, read_balance, read_field, read_grid, time_names
 
@@ -32,6 +33,8 @@ class CaseData:
     fractions: dict[str, np.ndarray] = field(default_factory=dict)  # time name -> (ny, nx)
     aperture: np.ndarray | float = 0.0  # w per cell [m]; constant in time
     balance: pd.DataFrame | None = None
+    #: proppant classes (results/classes.py): class name -> time name -> (ny, nx)
+    class_fractions: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
 
     @property
     def ok(self) -> bool:
@@ -147,6 +150,12 @@ def load(
     missing = _missing_proppant(data)
     if missing:
         data.status, data.message, data.fractions = "failed", missing, {}
+        return data
+    classes = proppant_classes.case_classes(data.params)
+    if classes:
+        data.class_fractions = proppant_classes.class_fields(
+            case_dir, method.lagrangian, classes, data.times, grid, data.aperture
+        )
     return data
 
 

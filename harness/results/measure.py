@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 
 from ..errors import HarnessError
-from . import metrics
+from . import classes, metrics
 from .casedata import CaseData
 from .ensemble import Ensemble, aggregate
 from .remap import on_common_grid
@@ -43,6 +43,9 @@ def measure_case(data: Measured) -> pd.DataFrame:
         row: dict[str, object] = {"label": data.label, "time": float(t)}
         row.update(metrics.measure(c, grid, data.close_packing, data.threshold, data.aperture))
         row["injected"], row["balance_error"] = balance_at(data, float(t))
+        if data.class_fractions:
+            per_class = {name: f[t] for name, f in data.class_fractions.items()}
+            row.update(classes.class_metrics(c, per_class, grid, data.close_packing, data.aperture))
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -78,9 +81,20 @@ def difference_table(a: Measured, b: Measured) -> pd.DataFrame:
         match = [u for u in b.times if np.isclose(float(u), float(t))]
         if match:
             fa, fb = on_common_grid(a.fractions[t], b.fractions[match[0]])
-            rows.append(
-                {"time": float(t), **metrics.difference(fa, fb, a.close_packing, a.threshold)}
-            )
+            row = {"time": float(t), **metrics.difference(fa, fb, a.close_packing, a.threshold)}
+            per_class = {
+                name: on_common_grid(f[t], b.class_fractions[name][match[0]])
+                for name, f in a.class_fractions.items()
+                if name in b.class_fractions
+            }
+            if per_class:
+                row.update(
+                    classes.class_difference(
+                        {n: pair[0] for n, pair in per_class.items()},
+                        {n: pair[1] for n, pair in per_class.items()},
+                    )
+                )
+            rows.append(row)
     return pd.DataFrame(rows)
 
 

@@ -4,10 +4,12 @@ out_dir/results/
   summary.json       labels, per-case status and metadata, parameters, grid (and each
                      label's nx, ny: grids), versions, metric definitions, the paper's
                      numbers beside ours
-  metrics.csv        one row per label and written time (results.measure)
+  metrics.csv        one row per label and written time (results.measure; with proppant
+                     classes also <class>.<metric>, results/classes.py)
   difference.csv     two finished cases: metrics.difference at their common times, on
                      the coarser of their grids
-  bank_profile.csv   the bank height along the slot at each label's final time
+  bank_profile.csv   the bank height along the slot at each label's final time (and with
+                     proppant classes each class's share of the bank, share.<class>)
   fields.npz         the particle fraction of every label and time, keyed "label@time"
 """
 
@@ -28,7 +30,7 @@ import pandas as pd
 from .. import experiments, paper
 from ..errors import HarnessError
 from ..toolchain import Toolchain
-from . import metrics
+from . import classes, metrics
 from .ensemble import Ensemble, aggregate
 from .measure import Measured, difference_table, measure_case
 
@@ -58,12 +60,16 @@ def _profile(c: Measured) -> pd.DataFrame:
     if isinstance(c, Ensemble):
         return aggregate([_profile(m) for m in c.finished], c.label, keys=("x",))
     grid, last = c.require_grid(), c.fractions[c.times[-1]]
+    shares = classes.bank_composition(
+        last, {name: f[c.times[-1]] for name, f in c.class_fractions.items()}, c.close_packing
+    )
     return pd.DataFrame(
         {
             "label": c.label,
             "x": grid.x,
             "height": metrics.bank_height_profile(last, grid, c.close_packing),
             "height_equivalent": metrics.equivalent_height_profile(last, grid, c.close_packing),
+            **shares,
         }
     )
 
@@ -144,7 +150,15 @@ def write_results(cases: list[Measured], out_dir: Path, title: str) -> pd.DataFr
         # each label's own mesh (the methods may run on different ones)
         "grids": {c.label: {"nx": c.grid.nx, "ny": c.grid.ny} for c in cases if c.grid},
         "versions": versions(),
-        "definitions": metrics.DEFINITIONS,
+        "definitions": {
+            **metrics.DEFINITIONS,
+            **(
+                classes.DEFINITIONS
+                if any(getattr(c, "class_fractions", None) for c in finished)
+                else {}
+            ),
+        },
+        "proppant_classes": [vars(k) for k in classes.case_classes(params)],
         "paper_case": paper.is_paper_case(params),
         "experiment": {
             "key": str(params.get("experiment", "")),

@@ -20,7 +20,8 @@ Description
     wall friction ratio (wallFrictionLaw of the dictionary) instead. With
     -classConcentrations '((0.05 0.1) (0.2 0.1))' and the dictionary's
     proppantClasses: each row's class concentrations, the classes' slips
-    relative to the fluid and their velocities relative to the slurry.
+    relative to the fluid (root solve), their velocities relative to the
+    slurry (the solver's) and the solver's tabulated slips.
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
@@ -73,7 +74,8 @@ int main(int argc, char *argv[])
         // One row per list of class concentrations: the concentrations, the
         // slips relative to the fluid, the velocities relative to the slurry
         const multiClassSettling classes(closures, dict);
-        Info<< setprecision(17) << "# C_i... slip_i... velocity_i... ("
+        Info<< setprecision(17)
+            << "# C_i... slip_i... velocity_i... tabulatedSlip_i... ("
             << classes.names() << ")" << nl;
         for
         (
@@ -89,9 +91,11 @@ int main(int argc, char *argv[])
             }
             scalarList v(Ci.size());
             scalarList W(Ci.size());
-            classes.slips(Ci, v);
+            scalarList tabulated(Ci.size());
+            classes.exactSlips(Ci, v);
+            classes.slips(Ci, tabulated);
             classes.velocities(Ci, W);
-            for (const scalarList& column : {Ci, v, W})
+            for (const scalarList& column : {Ci, v, W, tabulated})
             {
                 for (const scalar x : column)
                 {

@@ -93,6 +93,7 @@ public:
         scalar dParticle() const { return dParticle_; }
         scalar closePacking() const { return closePacking_; }
         scalar gravity() const { return gravity_; }
+        scalar hinderedExponent() const { return hinderedExponent_; }
 
         //- Reduced gravity on a particle in the fluid, (1 - rho_f/rho_p) g
         scalar reducedGravity() const

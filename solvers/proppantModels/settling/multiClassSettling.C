@@ -18,8 +18,15 @@ Foam::multiClassSettling::multiClassSettling
     mixture_(mixture),
     names_(),
     classes_(),
-    maxWaveSpeed_(0)
+    maxWaveSpeed_(0),
+    reynolds_(20001),
+    lnQmin_(std::log(1e-10)),
+    dlnQ_((std::log(1e8) - std::log(1e-10))/20000)
 {
+    forAll(reynolds_, i)
+    {
+        reynolds_[i] = reynoldsOf(std::exp(lnQmin_ + i*dlnQ_));
+    }
     const dictionary& dict = caseParameters.subDict("proppantClasses");
     names_ = dict.toc();
     if (names_.size() < 2)
@@ -45,10 +52,53 @@ Foam::multiClassSettling::multiClassSettling
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::multiClassSettling::slips
+Foam::scalar Foam::multiClassSettling::reynoldsOf(const scalar Q)
+{
+    // Re CdRe(Re)/24 grows with Re and is at least Re (CdRe >= 24):
+    // bisection on [0, Q]
+    scalar lo = 0;
+    scalar hi = Q;
+    for (label iter = 0; iter < 200 && hi - lo > 1e-15*hi; ++iter)
+    {
+        const scalar Re = 0.5*(lo + hi);
+        if (Re*proppantClosures::CdRe(Re)/24 > Q) { hi = Re; } else { lo = Re; }
+    }
+    return 0.5*(lo + hi);
+}
+
+
+Foam::scalar Foam::multiClassSettling::tabulatedReynolds(const scalar Q) const
+{
+    if (Q <= 0)
+    {
+        return 0;
+    }
+    const scalar x = (std::log(Q) - lnQmin_)/dlnQ_;
+    if (x <= 0)
+    {
+        return Q;  // Stokes: CdRe = 24(1 + 0.15 Re^0.687) -> 24
+    }
+    const label last = reynolds_.size() - 1;
+    if (x >= last)
+    {
+        return reynoldsOf(Q);
+    }
+    const label i = label(x);
+    const scalar f = x - i;
+    // linear in log Re
+    return std::exp
+    (
+        (1 - f)*std::log(reynolds_[i]) + f*std::log(reynolds_[i + 1])
+    );
+}
+
+
+template<class Solve>
+void Foam::multiClassSettling::slipsBy
 (
     const UList<scalar>& Ci,
-    UList<scalar>& v
+    UList<scalar>& v,
+    const Solve& solve
 ) const
 {
     scalar C = 0;
@@ -66,11 +116,54 @@ void Foam::multiClassSettling::slips
         const proppantClosures& k = classes_[i];
         const scalar gPrime =
             (k.rhoParticle() - rhoSlurry)*k.gravity()/(k.rhoParticle()*alphaf);
-        v[i] =
-            gPrime >= 0
-          ? k.terminalSlip(C, mu, gPrime)
-          : -k.terminalSlip(C, mu, -gPrime);
+        v[i] = gPrime >= 0 ? solve(k, C, gPrime) : -solve(k, C, -gPrime);
     }
+}
+
+
+void Foam::multiClassSettling::exactSlips
+(
+    const UList<scalar>& Ci,
+    UList<scalar>& v
+) const
+{
+    const scalar mu = mixture_.muFluid();
+    slipsBy
+    (
+        Ci,
+        v,
+        [mu](const proppantClosures& k, scalar C, scalar gPrime)
+        {
+            return k.terminalSlip(C, mu, gPrime);
+        }
+    );
+}
+
+
+void Foam::multiClassSettling::slips
+(
+    const UList<scalar>& Ci,
+    UList<scalar>& v
+) const
+{
+    const scalar mu = mixture_.muFluid();
+    const scalar rhoF = mixture_.rhoFluid();
+    const scalar n = mixture_.hinderedExponent();
+    slipsBy
+    (
+        Ci,
+        v,
+        [&](const proppantClosures& k, scalar C, scalar gPrime)
+        {
+            // Q = g' Re/v / (24 a): the balance in Re alone
+            const scalar alphaf = 1 - C;
+            const scalar d = k.dParticle();
+            const scalar a =
+                0.75*mu*std::pow(alphaf, -n)/(k.rhoParticle()*d*d);
+            const scalar ReOverV = alphaf*rhoF*d/mu;
+            return tabulatedReynolds(gPrime*ReOverV/(24*a))/ReOverV;
+        }
+    );
 }
 
 

@@ -38,6 +38,15 @@ Description
     The Courant number takes the fastest of the classes' single-class Kynch
     waves, times waveSpeedFactor (1.5) for the coupling between classes.
 
+    The solver's slips come from one table instead of a root solve per
+    class and cell: with Re = alpha_f rho_f d v/mu the balance D v = g'
+    reads Re CdRe(Re)/24 = Q, Q = g' alpha_f rho_f d/(24 a mu) and
+    a = 0.75 mu alpha_f^-n/(rho_p d^2), the same for every class and
+    concentration; Re(Q) is tabulated on 20001 points uniform in log Q
+    (Stokes' Re = Q below the table, Newton's above), which puts the slip
+    within 1e-7 of the root solve (exactSlips, which the closure table and
+    the tests use).
+
     Python mirror: harness/closures.py (class_slips, class_velocities).
 
 SourceFiles
@@ -62,6 +71,22 @@ class multiClassSettling
     wordList names_;
     PtrList<proppantClosures> classes_;
     scalar maxWaveSpeed_;
+
+    //- Re(Q) on a uniform grid of log Q from lnQmin_ by dlnQ_
+    scalarList reynolds_;
+    scalar lnQmin_;
+    scalar dlnQ_;
+
+    //- Re solving Re CdRe(Re)/24 = Q
+    static scalar reynoldsOf(const scalar Q);
+
+    //- Re(Q) from the table
+    scalar tabulatedReynolds(const scalar Q) const;
+
+    //- The slips, each from solve(class, C, |g'|)
+    template<class Solve>
+    void slipsBy(const UList<scalar>& Ci, UList<scalar>& v, const Solve& solve)
+        const;
 
 public:
 
@@ -89,8 +114,11 @@ public:
     }
 
     //- Slip of each class relative to the fluid, along g [m/s], at the
-    //  class concentrations Ci
+    //  class concentrations Ci (tabulated: the solver's)
     void slips(const UList<scalar>& Ci, UList<scalar>& v) const;
+
+    //- The same by the root solve of each class's balance
+    void exactSlips(const UList<scalar>& Ci, UList<scalar>& v) const;
 
     //- Settling velocity of each class relative to the slurry, along g,
     //  with the packing cut-off of the total [m/s]
