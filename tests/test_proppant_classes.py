@@ -200,8 +200,9 @@ def test_the_classes_check_parses_concentrations():
 
 
 def _inventory(case_dir, name, field):
+    """The particle volume of a fraction field [m3] (a uniform aperture)."""
     grid = read_grid(case_dir)
-    return float(np.sum(read_field(case_dir, name, field, grid)) * grid.dx * grid.dy)
+    return float(np.sum(read_field(case_dir, name, field, grid)) * grid.cell_area * grid.aperture)
 
 
 def test_the_slot_injects_each_class_its_share_and_an_edited_share_carries_through(tmp_path):
@@ -330,3 +331,86 @@ def test_a_classes_run_reports_where_each_class_ends_up(tmp_path):
     assert {"share.fine", "share.coarse"} <= set(profile)
     page = (out / "index.html").read_text()
     assert "Proppant classes" in page and "its share of the bank" in page
+
+
+AHEAD = """
+reynolds = 1000
+[parameters]
+cellsX = 30
+cellsY = 8
+endTime = 0.4
+writeInterval = 0.4
+inletConcentration = 0.1
+[[ports]]
+name = "feed"
+wall = "left"
+kind = "inlet"
+start = 0.0
+end = 0.25
+velocity = 0.2
+[[ports]]
+name = "outlet"
+wall = "right"
+kind = "outlet"
+start = 0.0
+end = 0.25
+[[proppants]]
+name = "fine"
+diameter = 1.5e-4
+density = 2650
+fraction = 0.5
+[[proppants]]
+name = "coarse"
+diameter = 3e-4
+density = 2650
+fraction = 0.5
+[[stages]]
+name = "fine ahead"
+start = 0.0
+[stages.proppants]
+fine = 1.0
+coarse = 0.0
+[[stages]]
+name = "coarse tail-in"
+start = 0.2
+[stages.proppants]
+fine = 0.0
+coarse = 1.0
+"""
+
+
+@pytest.mark.parametrize("method", ["concentration", "mppic"])
+def test_a_schedule_pumps_one_class_ahead_of_the_other(tmp_path, method):
+    case = load_case(_case_file(tmp_path, AHEAD, "ahead.toml"))
+    dest = render_case(case, method, tmp_path / method)
+    assert "fineShare" in (dest / "constant" / "caseParameters").read_text()
+    assert subprocess.run(["./Allrun"], cwd=dest, capture_output=True).returncode == 0
+    # 0.2 s of each at 0.1 of 0.2 m/s through the 0.25 m x 5 mm inlet; none out yet
+    each = 0.1 * 0.2 * 0.25 * 0.005 * 0.2
+    if method == "concentration":
+        volumes = {k: _inventory(dest, "0.4", f"C.{k}") for k in ("fine", "coarse")}
+    else:
+        cloud = read_cloud(dest, "0.4")
+        volumes = {
+            k.name: cloud.subset(cloud.of_class(k.diameter, k.density)).particle_volume()
+            for k in case.proppants
+        }
+    assert volumes["fine"] == pytest.approx(each, rel=0.03)
+    assert volumes["coarse"] == pytest.approx(each, rel=0.03)
+
+
+def test_a_port_whose_entries_would_replace_a_parameter_is_refused(tmp_path):
+    """A port named "inlet" made caseParameters' inletConcentration its own entry: with a
+    schedule, a table where the solver reads a number (it stopped at start-up)."""
+    with pytest.raises(HarnessError, match="inletConcentration, a parameter's own name"):
+        load_case(_case_file(tmp_path, AHEAD.replace('name = "feed"', 'name = "inlet"')))
+
+
+def test_stage_shares_must_name_every_class_and_sum_to_one(tmp_path):
+    for bad, words in (
+        (AHEAD.replace("fine = 1.0\ncoarse = 0.0", "fine = 1.0"), "every proppant class"),
+        (AHEAD.replace("fine = 1.0\ncoarse = 0.0", "fine = 0.7\ncoarse = 0.0"), "sum to 0.7"),
+        (AHEAD.replace("fine = 1.0\ncoarse = 0.0", "fine = 2.0\ncoarse = -1.0"), "outside"),
+    ):
+        with pytest.raises(HarnessError, match=words):
+            load_case(_case_file(tmp_path, bad, "bad.toml")).validate(("concentration",))

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from typing import Any, Protocol
 
 from ..errors import HarnessError
-from .parameters import Spec
+from .parameters import PARAMETERS, Spec
 
 #: The four walls of the slot, as they are named as mesh patches.
 WALLS = ("left", "right", "bottom", "top")
@@ -29,6 +29,8 @@ KINDS = ("inlet", "outlet")
 PORT_NAME = re.compile(r"[A-Za-z][A-Za-z0-9]{0,31}")
 #: Patch names a port may not take.
 RESERVED = set(WALLS) | {"frontAndBack", "sides", "walls"}
+#: caseParameters' entries of a port: <name>Start, <name>End, <name>Flow, <name>Concentration.
+MACRO_SUFFIXES = ("Start", "End", "Flow", "Concentration")
 
 #: The fields of a port in a case file, each declared once.
 PORT_FIELDS: dict[str, Spec] = {
@@ -177,6 +179,12 @@ def parse_port(data: Any, where: str) -> Port:
         raise HarnessError(
             f"{where}: name = {name!r} must be a letter then up to 31 letters or digits "
             f"(it names a mesh patch), not one of {sorted(RESERVED)}"
+        )
+    clash = [m for m in (f"{name}{suffix}" for suffix in MACRO_SUFFIXES) if m in PARAMETERS]
+    if clash:
+        raise HarnessError(
+            f"{where}: name = {name!r} would make the caseParameters entry {clash[0]}, a "
+            "parameter's own name (a schedule's table would replace it); choose another"
         )
     if wall not in WALLS:
         raise HarnessError(f"{where} '{name}': wall = {wall!r} must be one of {', '.join(WALLS)}")

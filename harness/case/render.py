@@ -29,7 +29,7 @@ from .case import REPO_ROOT, Case
 from .methods import method as method_record
 from .parameters import GROUPS, PARAMETERS
 from .ports import port_concentration, port_flow, real_interval, wall_patches
-from .schedule import port_series, table_text
+from .schedule import port_series, share_series, table_text
 
 TEMPLATES = REPO_ROOT / "templates"
 EXECUTABLE = {"Allrun", "Allclean"}
@@ -107,6 +107,24 @@ def class_inlets(case: Case, ports: list[dict[str, Any]]) -> list[dict[str, str]
             "basis": "$inletConcentration",
         }
     ]
+
+
+def class_share_context(case: Case) -> dict[str, Any]:
+    """What the templates need of the classes' shares of the injected proppant: the
+    caseParameters tables of a schedule that sets them (`class_tables`: name -> table), the
+    macro each inflow scales by (`class_share`: $<class>Share, else $<class>Fraction), and
+    MP-PIC's parcel basis (`class_basis`: the class's largest share, or its fraction)."""
+    tables, share, basis = {}, {}, {}
+    for c in case.proppants:
+        series = share_series(case, c.name)
+        if series is None:
+            share[c.name] = f"${c.name}Fraction"
+            basis[c.name] = f"${c.name}Fraction"
+        else:
+            tables[c.name] = table_text(*series)
+            share[c.name] = f"${c.name}Share"
+            basis[c.name] = f"{max(max(series[1]), 1e-12):.12g}"
+    return {"class_tables": tables, "class_share": share, "class_basis": basis}
 
 
 def initial_parcel_groups(case: Case) -> list[dict]:
@@ -268,6 +286,7 @@ def render_case(case: Case, method: str, dest: Path, toolchain: Toolchain | None
         "proppant_class": None,
     }
     context["class_inlets"] = class_inlets(case, context["ports"])
+    context.update(class_share_context(case))
     context["initial_field_text"] = initial_field_text(case)
     dest.mkdir(parents=True, exist_ok=True)
     for rel, src in _sources(method).items():

@@ -17,6 +17,11 @@ step. Pad -> slurry -> ramp -> shut-in:
 Each port's flow and concentration become OpenFOAM Function1 tables in caseParameters
 (`<port>Flow`, `<port>Concentration`), which the boundary conditions of both methods and
 MP-PIC's portInjection read, so an edit there changes all of them together.
+
+With proppant classes a stage may set each class's share of the proppant every inlet
+injects, `[stages.proppants]` (`mesh100 = 1.0`, `mesh4070 = 0.0`: every class, shares
+summing to 1), which carries over and ramps like the rest; each class's share becomes a
+table `<class>Share` in caseParameters, by which its inflow scales the port's proppant.
 """
 
 from __future__ import annotations
@@ -28,6 +33,7 @@ from typing import Any
 from ..errors import HarnessError
 from .parameters import Spec
 from .ports import PORT_FIELDS, Case, Port, port_concentration, port_flow
+from .proppants import CLASS_FIELDS, FRACTION_SUM_TOLERANCE
 
 #: The numbers of a stage, each declared once.
 STAGE_FIELDS: dict[str, Spec] = {
@@ -54,7 +60,7 @@ STAGE_FIELDS: dict[str, Spec] = {
         ),
     )
 }
-STAGE_KEYS = ("name", "ramp", "ports", *STAGE_FIELDS)
+STAGE_KEYS = ("name", "ramp", "ports", "proppants", *STAGE_FIELDS)
 #: A port's own entries in a stage (its flow in m^3/s, its concentration).
 STAGE_PORT_KEYS = ("flow", "concentration")
 #: A step at time t is written as two table points, t (1 - STEP) and t: OpenFOAM's
@@ -71,6 +77,9 @@ class Stage:
     ramp: bool = False
     #: port name -> {"flow": m^3/s, "concentration": fraction}
     ports: dict[str, dict[str, float]] = field(default_factory=dict)
+    #: proppant class name -> its share of every inlet's proppant from this stage on
+    #: (a case with [[proppants]]; empty: the shares carry over)
+    proppants: dict[str, float] = field(default_factory=dict)
 
 
 def _number(value: Any, spec: Spec, where: str) -> float:
@@ -111,7 +120,16 @@ def parse_stage(data: Any, where: str) -> Stage:
             key: _number(value, PORT_FIELDS[key], f"{where} ports.{port}")
             for key, value in entries.items()
         }
-    return Stage(name=name, ramp=ramp, ports=ports, **values)
+    shares = data.get("proppants") or {}
+    if not isinstance(shares, dict):
+        raise HarnessError(
+            f"{where}: proppants must be a table of class name = share of the proppant"
+        )
+    proppants = {
+        str(k): _number(v, CLASS_FIELDS["fraction"], f"{where} proppants.{k}")
+        for k, v in shares.items()
+    }
+    return Stage(name=name, ramp=ramp, ports=ports, proppants=proppants, **values)
 
 
 def check_stages(case: Case) -> None:
@@ -154,6 +172,19 @@ def check_stages(case: Case) -> None:
                     f"{where}: ports.{name} concentration = {c!r} must be below closePacking "
                     f"- packingCutoffWidth = {limit:g}"
                 )
+        if stage.proppants:
+            classes = [c.name for c in getattr(case, "proppants", [])]
+            if sorted(stage.proppants) != sorted(classes):
+                raise HarnessError(
+                    f"{where}: proppants must give the share of every proppant class "
+                    f"({', '.join(classes) or 'the case has none: [[proppants]]'}); it gives "
+                    f"{', '.join(stage.proppants)}"
+                )
+            total = sum(stage.proppants.values())
+            if abs(total - 1.0) > FRACTION_SUM_TOLERANCE:
+                raise HarnessError(
+                    f"{where}: the proppants' shares sum to {total:.12g}; they must sum to 1"
+                )
         if stage.concentration is not None and not stage.concentration < limit:
             raise HarnessError(
                 f"{where}: concentration = {stage.concentration!r} must be below closePacking "
@@ -193,6 +224,41 @@ def port_series(case: Case, port: Port) -> tuple[list[float], list[float], list[
     kept = [p for i, p in enumerate(points) if i + 1 == len(points) or points[i + 1][0] > p[0]]
     times, flows, concs = (list(v) for v in zip(*kept, strict=True))
     return times, flows, concs
+
+
+def share_series(case: Case, name: str) -> tuple[list[float], list[float]] | None:
+    """A proppant class's share of the injected proppant as piecewise-linear points
+    (times, shares); None when no stage sets the shares. Before the first stage that sets
+    them, the class's own fraction; a ramp stage goes linearly to its shares."""
+    stages = [s for s in case.stages if s.proppants]
+    if not stages:
+        return None
+    own = next(c.fraction for c in case.proppants if c.name == name)  # type: ignore[attr-defined]
+    end = case.value("endTime")
+    points = [(0.0, own)]
+    share = own
+    for stage in case.stages:
+        if not stage.proppants:
+            continue
+        new = stage.proppants[name]
+        if stage.ramp:
+            points.append((stage.start, share))
+            points.append((_next_start(case, stage, end), new))
+        else:
+            if stage.start > 0:
+                points.append((stage.start * (1 - STEP), share))
+            points.append((stage.start, new))
+        share = new
+    points.append((2 * max(end, points[-1][0]), share))
+    kept = [p for i, p in enumerate(points) if i + 1 == len(points) or points[i + 1][0] > p[0]]
+    times, shares = (list(v) for v in zip(*kept, strict=True))
+    return times, shares
+
+
+def _next_start(case: Case, stage: Stage, end: float) -> float:
+    """Where a ramp stage ends: the next stage's start, or the end time."""
+    later = [s.start for s in case.stages if s.start > stage.start]
+    return min(later) if later else end
 
 
 def table_text(times: list[float], values: list[float]) -> str:
