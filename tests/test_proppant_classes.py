@@ -145,6 +145,14 @@ def test_bad_classes_are_refused_naming_the_field(tmp_path, change, words):
         assert word in str(err.value)
 
 
+def test_an_explicit_initial_field_with_classes_is_refused():
+    case = paper_case(1000)
+    case.set_classes([FINE, COARSE])
+    case.initial_fields["C"] = np.zeros(case.cells)
+    with pytest.raises(HarnessError, match="initial C field"):
+        case.validate(("concentration",))
+
+
 def test_one_class_alone_is_refused():
     case = paper_case(1000)
     with pytest.raises(HarnessError, match="one class is the default proppant"):
@@ -243,6 +251,14 @@ def test_closed_column_classes_settle_at_their_slips_and_layer_in_order(
         assert entry["rel_error"] <= 0.02, entry
         assert entry["mass_rel_error"] <= 1e-3, entry
     assert out["layers_in_order"] and result.passed
+    # every class stays non-negative and the total within close packing, bed included
+    case_dir = tmp_path / "concentration"
+    grid = read_grid(case_dir)
+    for name in time_names(case_dir):
+        fields = [read_field(case_dir, name, f"C.p{k}", grid) for k in (1, 2)]
+        assert min(float(f.min()) for f in fields) >= -1e-12
+        assert float(sum(fields).max()) <= 0.6 + 1e-9
+    assert float(sum(fields).max()) > 0.59  # the bed did pack
     # the faster class (the coarser, or the denser) lies lower in the bed
     fast, slow = sorted(out["classes"], key=lambda e: -e["expected"])
     assert fast["bed_centre_height"] < slow["bed_centre_height"]

@@ -195,6 +195,11 @@ class Case:
             raise HarnessError("a case is either closed or periodic, not both")
         self._check_regions()
         check_classes(self.proppants)
+        if self.proppants and "C" in self.initial_fields:
+            raise HarnessError(
+                "an explicit initial C field (a verification case's) with proppant classes: "
+                "give the classes' initial suspension as initialConcentration and regions"
+            )
         check_ports(self)
         check_stages(self)
         check_aperture(self, methods)

@@ -11,6 +11,8 @@ fraction against the class's buoyant weight in the suspension, "buoyancy": "susp
   displacement rate of the class's parcels in cells whose particle fraction is within
   2 % of C0 (settling.SUSPENSION_BAND), followed by origId between written times. The
   slips follow exactly, v_i = W_i + sum_j C_j W_j / (1 - C).
+  MP-PIC's wall damping is off (the closure has no walls), as in the single-class check;
+  with it on (the default 1), the slips came out 1-3.6 % slower.
 - The mass of each class, start against end (0.1 % concentration, 0.5 % MP-PIC).
 - The layers: the run goes on until the slowest class has settled; in the bed, the class
   that settles faster in the mixture lies lower (its centre of mass below the other's).
@@ -67,6 +69,8 @@ def column_case(
     case.closed = True
     case.set("muFluid", viscosity)
     case.set("parcelsPerCell", PARCELS_PER_CELL)
+    # the closure has no walls: MP-PIC's wall damping off, as in the single-class check
+    case.set("wallDampingScale", 0.0)
     case.set_classes(classes)
     closures = Closures.from_dictionary(case.parameters)
     c0, _v, w = _expected(closures, classes, total)

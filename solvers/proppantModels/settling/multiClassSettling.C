@@ -25,7 +25,7 @@ Foam::multiClassSettling::multiClassSettling
 {
     forAll(reynolds_, i)
     {
-        reynolds_[i] = reynoldsOf(std::exp(lnQmin_ + i*dlnQ_));
+        reynolds_[i] = std::log(reynoldsOf(std::exp(lnQmin_ + i*dlnQ_)));
     }
     const dictionary& dict = caseParameters.subDict("proppantClasses");
     names_ = dict.toc();
@@ -85,11 +85,8 @@ Foam::scalar Foam::multiClassSettling::tabulatedReynolds(const scalar Q) const
     }
     const label i = label(x);
     const scalar f = x - i;
-    // linear in log Re
-    return std::exp
-    (
-        (1 - f)*std::log(reynolds_[i]) + f*std::log(reynolds_[i + 1])
-    );
+    // linear in log Re (the table holds log Re)
+    return std::exp((1 - f)*reynolds_[i] + f*reynolds_[i + 1]);
 }
 
 
@@ -148,18 +145,20 @@ void Foam::multiClassSettling::slips
 {
     const scalar mu = mixture_.muFluid();
     const scalar rhoF = mixture_.rhoFluid();
-    const scalar n = mixture_.hinderedExponent();
+    scalar C = 0;
+    forAll(Ci, i) { C += Ci[i]; }
+    const scalar alphaf = 1 - C;
+    // (one pow per cell, not per class)
+    const scalar hindrance = std::pow(alphaf, -mixture_.hinderedExponent());
     slipsBy
     (
         Ci,
         v,
-        [&](const proppantClosures& k, scalar C, scalar gPrime)
+        [&](const proppantClosures& k, scalar, scalar gPrime)
         {
             // Q = g' Re/v / (24 a): the balance in Re alone
-            const scalar alphaf = 1 - C;
             const scalar d = k.dParticle();
-            const scalar a =
-                0.75*mu*std::pow(alphaf, -n)/(k.rhoParticle()*d*d);
+            const scalar a = 0.75*mu*hindrance/(k.rhoParticle()*d*d);
             const scalar ReOverV = alphaf*rhoF*d/mu;
             return tabulatedReynolds(gPrime*ReOverV/(24*a))/ReOverV;
         }

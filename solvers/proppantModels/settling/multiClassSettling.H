@@ -72,7 +72,7 @@ class multiClassSettling
     PtrList<proppantClosures> classes_;
     scalar maxWaveSpeed_;
 
-    //- Re(Q) on a uniform grid of log Q from lnQmin_ by dlnQ_
+    //- log Re(Q) on a uniform grid of log Q from lnQmin_ by dlnQ_
     scalarList reynolds_;
     scalar lnQmin_;
     scalar dlnQ_;
