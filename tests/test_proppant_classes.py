@@ -430,3 +430,51 @@ def test_stage_shares_must_name_every_class_and_sum_to_one(tmp_path):
     ):
         with pytest.raises(HarnessError, match=words):
             load_case(_case_file(tmp_path, bad, "bad.toml")).validate(("concentration",))
+
+
+def test_classes_on_two_ranks_give_the_serial_result(tmp_path):
+    """Every class and the limiter across processor patches (the strips are columns)."""
+    import pandas as pd
+
+    path = _case_file(
+        tmp_path, BIDISPERSE.replace("[parameters]", "[parameters]\ninitialConcentration = 0.05")
+    )
+    finals = []
+    for extra in ([], ["--np", "2"]):
+        out = tmp_path / f"run{len(extra)}"
+        done = subprocess.run(
+            [sys.executable, "-m", "harness", "run", "--case", str(path), "--method",
+             "concentration", "--out", str(out), "--quiet", *extra],
+            capture_output=True, text=True, timeout=600,
+        )  # fmt: skip
+        assert done.returncode == 0, done.stderr
+        finals.append(pd.read_csv(out / "results" / "metrics.csv").iloc[-1])
+    for column in ("fine.inventory", "coarse.inventory", "fine.bank_volume", "max_fraction"):
+        # (the pressure solve on two ranks differs in round-off)
+        assert finals[1][column] == pytest.approx(finals[0][column], rel=1e-5, abs=1e-15)
+
+
+def test_a_periodic_column_of_classes_stays_uniform_while_each_class_settles(tmp_path):
+    """Top and bottom cyclic: every class's settling flux crosses the coupled patch (the
+    neighbour's classes), so a uniform suspension stays uniform to round-off; a missing
+    or wrong coupled flux would empty the top row or fill the bottom one."""
+    case = paper_case(1000)
+    case.name = "periodic-classes"
+    case.periodic = True
+    case.set_classes(
+        [ProppantClass("fine", 1.5e-4, 2650.0, 0.4), ProppantClass("coarse", 3e-4, 2650.0, 0.6)]
+    )
+    for name, value in (
+        ("length", 0.02), ("height", 0.05), ("cellsX", 2), ("cellsY", 10),
+        ("flowModel", "prescribed"), ("inletVelocity", 0.0), ("inletConcentration", 0.0),
+        ("initialConcentration", 0.2), ("deltaT", 1e-3), ("endTime", 0.2), ("writeInterval", 0.2),
+    ):  # fmt: skip
+        case.set(name, value)
+    dest = render_case(case, "concentration", tmp_path / "periodic")
+    assert subprocess.run(["./Allrun"], cwd=dest, capture_output=True).returncode == 0
+    grid = read_grid(dest)
+    for k, share in (("fine", 0.4), ("coarse", 0.6)):
+        c = read_field(dest, "0.2", f"C.{k}", grid)
+        assert np.allclose(c, 0.2 * share, rtol=1e-9, atol=0)
+    log = (dest / "log.concentrationTransportFoam").read_text()
+    assert "Courant" in log and "sub-steps" in log
