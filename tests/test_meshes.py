@@ -135,6 +135,7 @@ class Fake:
     def __init__(self, label: str, grid: Grid, fields: dict[str, np.ndarray]):
         self.label, self.grid, self.fractions = label, grid, fields
         self.close_packing, self.threshold = 0.6, 0.1
+        self.class_fractions: dict[str, dict[str, np.ndarray]] = {}  # one proppant
 
     @property
     def times(self):
