@@ -12,6 +12,9 @@
 // bounds [CLower, CUpper] (boundedFluxLimiter.H); the RK3 stages are convex
 // combinations of such steps, so the step stays within them too. The
 // upwind step the limiter falls back to is bounded for Courant <= 1.
+// With proppant classes every class's field is advanced so, side by side:
+// its own settling flux (multiClassSettling), one limiting factor per face
+// for all of them and their total (limitFluxesToBounds); C is their sum.
 {
     addProfiling(CEqn, "concentrationTransport::CEqn");
     // Courant number of the slurry flux plus the fastest settling wave.

@@ -20,7 +20,8 @@ Foam::SuspensionBuoyancyForce<CloudType>::SuspensionBuoyancyForce
     (
         this->coeffs().template getOrDefault<word>("fraction", "particleFraction")
     ),
-    meanDensity_(mesh.nCells(), 0)
+    meanDensity_(mesh.nCells(), 0),
+    fraction_(nullptr)
 {}
 
 
@@ -32,7 +33,8 @@ Foam::SuspensionBuoyancyForce<CloudType>::SuspensionBuoyancyForce
 :
     ParticleForce<CloudType>(sb),
     fractionName_(sb.fractionName_),
-    meanDensity_(sb.meanDensity_)
+    meanDensity_(sb.meanDensity_),
+    fraction_(sb.fraction_)
 {}
 
 
@@ -43,6 +45,7 @@ void Foam::SuspensionBuoyancyForce<CloudType>::cacheFields(const bool store)
     {
         return;
     }
+    fraction_ = &lookupParticleFraction(this->mesh(), fractionName_, typeName);
     scalarField mass(meanDensity_.size(), 0);
     scalarField volume(meanDensity_.size(), 0);
     for (const auto& p : this->owner())
@@ -73,11 +76,7 @@ Foam::forceSuSp Foam::SuspensionBuoyancyForce<CloudType>::calcNonCoupled
     const scalar rhoMean = meanDensity_[p.cell()];
     if (rhoMean > 0 && p.rho() != rhoMean)
     {
-        const scalar alphaP =
-            lookupParticleFraction
-            (
-                this->mesh(), fractionName_, typeName
-            )[p.cell()];
+        const scalar alphaP = (*fraction_)[p.cell()];
         value.Su() =
             mass*this->owner().g().value()
            *alphaP*(p.rho() - rhoMean)/(p.rho()*max(1 - alphaP, SMALL));

@@ -51,6 +51,9 @@ class SuspensionBuoyancyForce
     //- Per cell: the mean particle density of its parcels [kg/m3] (0: none)
     scalarField meanDensity_;
 
+    //- The particle fraction field, looked up once per step (cacheFields)
+    const volScalarField* fraction_;
+
 public:
 
     TypeName("suspensionBuoyancy");
@@ -74,7 +77,8 @@ public:
 
     virtual ~SuspensionBuoyancyForce() = default;
 
-    //- The cells' mean particle density, from the parcels now in them
+    //- The cells' mean particle density, from the parcels now in them,
+    //  and the particle fraction field
     virtual void cacheFields(const bool store);
 
     virtual forceSuSp calcNonCoupled
