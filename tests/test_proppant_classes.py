@@ -347,6 +347,10 @@ def test_a_classes_run_reports_where_each_class_ends_up(tmp_path):
     assert {"share.fine", "share.coarse"} <= set(profile)
     page = (out / "index.html").read_text()
     assert "Proppant classes" in page and "its share of the bank" in page
+    assert (out / "figures" / "class_fields.png").is_file()
+    assert (out / "figures" / "bank_composition.png").is_file()
+    with np.load(out / "results" / "class_fields.npz") as fields:
+        assert len(fields.files) == 4  # two methods x two classes
 
 
 AHEAD = """

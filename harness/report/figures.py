@@ -28,6 +28,8 @@ CAPTIONS = {
     "the 95 % confidence band of an ensemble's mean.",
     "bank_profile": "Bank height along the slot at each method's final time: steps, the bank "
     "cells per column; lines, the area-equivalent packed height.",
+    "class_fields": "Proppant classes: each class's particle volume fraction at each "
+    "method's final time, one row per method, one column per class.",
     "bank_composition": "Proppant classes: each class's share of the bank along the slot at "
     "each method's final time (solid: the first method, dashed: the second; a colour per "
     "class).",
@@ -301,6 +303,34 @@ def draw_bank_profile(res: Results, path: Path) -> Path | None:
     return save(plt, fig, path)
 
 
+def draw_class_fields(res: Results, path: Path) -> Path | None:
+    """Each class's fraction at each label's final time (proppant classes only)."""
+    rows = [(lb, res.class_fields[lb]) for lb in res.labels if res.class_fields.get(lb)]
+    if not rows:
+        return None
+    names = list(rows[0][1])
+    plt, fig, axes = _panel_grid(len(rows), len(names))
+    cp = res.close_packing
+    for r, (label, fields) in enumerate(rows):
+        for k, name in enumerate(names):
+            ax = axes[r, k]
+            c = fields[name]
+            im = ax.imshow(
+                c,
+                origin="lower",
+                extent=_extent(res, c.shape),
+                cmap="RdBu_r",
+                vmin=0.0,
+                vmax=cp,
+                interpolation="nearest",
+                aspect="equal",
+            )
+            ax.set_title(f"{label}, {name}{_final_time_suffix(res, label)}", fontsize=10)
+    _label_panel_axes(axes)
+    fig.colorbar(im, ax=axes, label="class particle volume fraction", shrink=0.9)
+    return save(plt, fig, path)
+
+
 def draw_bank_composition(res: Results, path: Path) -> Path | None:
     """Each class's share of the bank against x, per label (proppant classes only)."""
     shares = [c for c in res.bank_profile.columns if str(c).startswith("share.")]
@@ -345,6 +375,7 @@ def draw_figures(res: Results, figures: Path) -> dict[str, Path]:
         "difference": draw_difference,
         "fronts": draw_fronts,
         "bank_profile": draw_bank_profile,
+        "class_fields": draw_class_fields,
         "bank_composition": draw_bank_composition,
         "laboratory": draw_laboratory,
     }

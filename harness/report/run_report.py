@@ -254,7 +254,7 @@ def sections(res: Results, figures: dict[str, Path]) -> list[Section]:
                 [
                     Text("Where each class ends up, per method, at the final time:"),
                     classes,
-                    *([figure("bank_composition")] if "bank_composition" in figures else []),
+                    *[figure(n) for n in ("class_fields", "bank_composition") if n in figures],
                 ],
             )
         )

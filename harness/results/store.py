@@ -11,6 +11,8 @@ out_dir/results/
   bank_profile.csv   the bank height along the slot at each label's final time (and with
                      proppant classes each class's share of the bank, share.<class>)
   fields.npz         the particle fraction of every label and time, keyed "label@time"
+  class_fields.npz   with proppant classes: each class's fraction at each label's final
+                     time, keyed "label@class"
 """
 
 from __future__ import annotations
@@ -131,6 +133,16 @@ def write_results(cases: list[Measured], out_dir: Path, title: str) -> pd.DataFr
     ).to_csv(results / "bank_profile.csv", index=False)
     arrays: dict[str, Any] = {f"{c.label}@{t}": c.fractions[t] for c in finished for t in c.times}
     np.savez_compressed(results / "fields.npz", **arrays)
+    # proppant classes: each class's fraction at each label's final time
+    class_arrays: dict[str, Any] = {
+        f"{c.label}@{name}": fields[c.times[-1]]
+        for c in finished
+        for name, fields in getattr(c, "class_fractions", {}).items()
+    }
+    if class_arrays:
+        np.savez_compressed(results / "class_fields.npz", **class_arrays)
+    else:
+        (results / "class_fields.npz").unlink(missing_ok=True)
 
     grid = cases[0].require_grid()
     params = cases[0].params
@@ -183,6 +195,8 @@ class Results:
     bank_profile: pd.DataFrame
     #: label -> {time name: (ny, nx) array}, in summary label order, finished labels only.
     fields: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
+    #: label -> {proppant class: (ny, nx) array at the label's final time}
+    class_fields: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
 
     @property
     def labels(self) -> list[str]:
@@ -255,6 +269,7 @@ def load_results(results: Path) -> Results:
                 "truncated file?); rerun the comparison"
             )
     res.fields = _read_fields(folder / "fields.npz", res.labels)
+    res.class_fields = _read_class_fields(folder / "class_fields.npz")
     missing = [lb for lb in finished if lb not in res.fields]
     if missing:
         raise HarnessError(
@@ -273,6 +288,22 @@ def _read_csv(path: Path, required: bool) -> pd.DataFrame:
         return pd.read_csv(path)
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
         raise HarnessError(f"{path} cannot be read ({exc}); rerun the comparison") from None
+
+
+def _read_class_fields(path: Path) -> dict[str, dict[str, np.ndarray]]:
+    found: dict[str, dict[str, np.ndarray]] = {}
+    if not path.is_file():
+        return found
+    try:
+        with np.load(path, allow_pickle=False) as npz:
+            for key in npz.files:
+                label, _, name = key.rpartition("@")
+                found.setdefault(label, {})[name] = np.asarray(npz[key], dtype=float)
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as exc:
+        raise HarnessError(
+            f"{path} is not a valid fields file ({exc}); rerun the comparison"
+        ) from None
+    return found
 
 
 def _read_fields(path: Path, labels: list[str]) -> dict[str, dict[str, np.ndarray]]:
