@@ -134,6 +134,7 @@ def test_a_case_file_carries_classes_and_the_mixture_parameters(tmp_path):
         (('name = "coarse"', 'name = "co arse"'), ["name", "letter"]),
         (("[parameters]", "[parameters]\ndParticle = 2e-4"), ["dParticle", "own diameter"]),
         (("fraction = 0.25", "fraction = 0.25\ncolour = 1"), ["unknown keys", "colour"]),
+        (("diameter = 3e-4", "diameter = 6e-3"), ["class coarse", "below aperture"]),
     ],
 )
 def test_bad_classes_are_refused_naming_the_field(tmp_path, change, words):

@@ -188,6 +188,12 @@ class Case:
                 "case 'description' must be one line of text without control characters "
                 "(it goes into a comment of constant/caseParameters)"
             )
+        for k in self.proppants:  # (before the mixture's dParticle says it less plainly)
+            if not k.diameter < self.value("aperture"):
+                raise HarnessError(
+                    f"proppant class {k.name}: diameter = {k.diameter:g} m must be below "
+                    f"aperture = {self.value('aperture'):g} m (a grain must fit in the fracture)"
+                )
         found = problems(self.parameters, methods)
         if found:
             raise HarnessError(found[0])
