@@ -270,9 +270,10 @@ def test_mppic_classes_settle_at_the_closures_slips_and_layer_in_order(
     tmp_path, monkeypatch, mixture
 ):
     """Two densities: without the suspension's buoyancy (SuspensionBuoyancyForce) the
-    slips missed the closure by 3.3 % and 5.1 %; with it, 1.0 % each."""
+    slips missed the closure by +4.4 % and -4.1 %; with it, 0.03 % and 0.04 %."""
     monkeypatch.setattr(class_settling, "MIN_WINDOW", 1.0)
     monkeypatch.setattr(class_settling, "CLEARING", 1.0)
+    monkeypatch.setitem(class_settling.CELLS_Y, "mppic", 20)
     classes, total = parse_class_concentrations(mixture)
     out = class_settling.run("mppic", tmp_path, classes, total, 1e-3).to_json()
     for entry in out["classes"]:
