@@ -154,6 +154,14 @@ def test_an_explicit_initial_field_with_classes_is_refused():
         case.validate(("concentration",))
 
 
+def test_a_class_with_no_share_anywhere_is_refused(tmp_path):
+    text = BIDISPERSE.replace("fraction = 0.25", "fraction = 0.0").replace(
+        "fraction = 0.75", "fraction = 1.0"
+    )
+    with pytest.raises(HarnessError, match="fine: fraction = 0 and no stage"):
+        load_case(_case_file(tmp_path, text)).validate(("mppic",))
+
+
 def test_one_class_alone_is_refused():
     case = paper_case(1000)
     with pytest.raises(HarnessError, match="one class is the default proppant"):

@@ -188,6 +188,13 @@ class Case:
                 "case 'description' must be one line of text without control characters "
                 "(it goes into a comment of constant/caseParameters)"
             )
+        scheduled = any(stage.proppants for stage in self.stages)
+        for k in self.proppants:
+            if k.fraction == 0 and not scheduled:
+                raise HarnessError(
+                    f"proppant class {k.name}: fraction = 0 and no stage gives it a share "
+                    "([stages.proppants]): it would never be in the slot"
+                )
         for k in self.proppants:  # (before the mixture's dParticle says it less plainly)
             if not k.diameter < self.value("aperture"):
                 raise HarnessError(
