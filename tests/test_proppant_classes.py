@@ -492,3 +492,60 @@ def test_a_periodic_column_of_classes_stays_uniform_while_each_class_settles(tmp
         assert np.allclose(c, 0.2 * share, rtol=1e-9, atol=0)
     log = (dest / "log.concentrationTransportFoam").read_text()
     assert "Courant" in log and "sub-steps" in log
+
+
+def test_each_inlet_can_inject_its_own_mix(tmp_path):
+    """Two inlets, the lower (0.1 m) all coarse, the upper (0.05 m) all fine: each class's
+    inventory is what its port put in."""
+    text = AHEAD.split("[[stages]]")[0].replace(
+        """[[ports]]
+name = "feed"
+wall = "left"
+kind = "inlet"
+start = 0.0
+end = 0.25
+velocity = 0.2""",
+        """[[ports]]
+name = "low"
+wall = "left"
+kind = "inlet"
+start = 0.0
+end = 0.1
+velocity = 0.2
+[ports.proppants]
+fine = 0.0
+coarse = 1.0
+[[ports]]
+name = "high"
+wall = "left"
+kind = "inlet"
+start = 0.2
+end = 0.25
+velocity = 0.2
+[ports.proppants]
+fine = 1.0
+coarse = 0.0""",
+    )
+    case = load_case(_case_file(tmp_path, text, "mix.toml"))
+    per_metre = 0.1 * 0.2 * 0.005 * 0.4  # concentration x speed x aperture x time
+    for method in ("concentration", "mppic"):
+        dest = render_case(case, method, tmp_path / method)
+        assert "low_coarseShare" in (dest / "constant" / "caseParameters").read_text()
+        assert subprocess.run(["./Allrun"], cwd=dest, capture_output=True).returncode == 0
+        if method == "concentration":
+            volumes = {k.name: _inventory(dest, "0.4", k.field) for k in case.proppants}
+        else:
+            cloud = read_cloud(dest, "0.4")
+            volumes = {
+                k.name: cloud.subset(cloud.of_class(k.diameter, k.density)).particle_volume()
+                for k in case.proppants
+            }
+        # the ports are whole faces: 0.1 m and 0.05 m on 8 cells of 0.03125 m
+        assert volumes["coarse"] == pytest.approx(3 * 0.03125 * per_metre, rel=0.03), method
+        assert volumes["fine"] == pytest.approx(2 * 0.03125 * per_metre, rel=0.03), method
+    for bad, words in (
+        (text.replace("fine = 0.0\ncoarse = 1.0", "fine = 0.5\ncoarse = 1.0"), "sum to 1.5"),
+        (text.replace("fine = 0.0\ncoarse = 1.0", "coarse = 1.0"), "every class"),
+    ):
+        with pytest.raises(HarnessError, match=words):
+            load_case(_case_file(tmp_path, bad, "bad.toml")).validate(("concentration",))

@@ -24,7 +24,13 @@ from .aperture import ApertureTable, check_aperture, load_aperture_csv
 from .methods import KEYS, METHODS
 from .parameters import PARAMETERS, defaults, problems
 from .ports import Port, check_ports, parse_port, port_area
-from .proppants import ProppantClass, check_classes, mixture_properties, parse_class
+from .proppants import (
+    ProppantClass,
+    check_classes,
+    check_port_shares,
+    mixture_properties,
+    parse_class,
+)
 from .schedule import Stage, check_stages, parse_stage, peak_flow
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -188,7 +194,10 @@ class Case:
                 "case 'description' must be one line of text without control characters "
                 "(it goes into a comment of constant/caseParameters)"
             )
-        scheduled = any(stage.proppants for stage in self.stages)
+        check_port_shares(self.proppants, self.ports)
+        scheduled = any(stage.proppants for stage in self.stages) or any(
+            p.proppants for p in self.ports
+        )
         for k in self.proppants:
             if k.fraction == 0 and not scheduled:
                 raise HarnessError(

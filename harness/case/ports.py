@@ -67,7 +67,7 @@ PORT_FIELDS: dict[str, Spec] = {
         ),
     )
 }
-PORT_KEYS = ("name", "wall", "kind", *PORT_FIELDS)
+PORT_KEYS = ("name", "wall", "kind", "proppants", *PORT_FIELDS)
 
 
 class Case(Protocol):
@@ -92,6 +92,9 @@ class Port:
     flow: float | None = None  # m^3/s (inlets: this or velocity)
     velocity: float | None = None  # m/s
     concentration: float | None = None  # inlets; None: inletConcentration
+    #: an inlet's own proppant class shares (class -> share; None: the case's, or the
+    #: schedule's), harness/case/proppants.py checks them against the classes
+    proppants: dict[str, float] | None = None
 
     @property
     def inlet(self) -> bool:
@@ -218,7 +221,27 @@ def parse_port(data: Any, where: str) -> Port:
                 f"{where} '{name}': an outlet takes no {', '.join(given)} (the fluid leaves "
                 "at the outlet pressure)"
             )
-    return Port(name=name, wall=wall, kind=kind, **values)  # type: ignore[arg-type]
+    shares = data.get("proppants")
+    if shares is not None:
+        if kind != "inlet":
+            raise HarnessError(f"{where} '{name}': an outlet takes no proppants (it injects none)")
+        if not isinstance(shares, dict) or not shares:
+            raise HarnessError(
+                f"{where} '{name}': proppants must be a table of class name = share of the "
+                "port's proppant"
+            )
+        for key, share in shares.items():
+            if isinstance(share, bool) or not isinstance(share, (int, float)):
+                raise HarnessError(
+                    f"{where} '{name}': proppants.{key} = {share!r} must be a number"
+                )
+            if not (math.isfinite(share) and 0.0 <= share <= 1.0):
+                raise HarnessError(
+                    f"{where} '{name}': proppants.{key} = {share!r} is outside [0, 1] (a share of "
+                    "the port's proppant)"
+                )
+        shares = {str(k): float(v) for k, v in shares.items()}
+    return Port(name=name, wall=wall, kind=kind, proppants=shares, **values)  # type: ignore[arg-type]
 
 
 def check_ports(case: Case) -> None:

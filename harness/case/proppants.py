@@ -186,3 +186,25 @@ def mixture_properties(classes: list[ProppantClass]) -> dict[str, float]:
         "rhoParticle": sum(c.fraction * c.density for c in classes),
         "dParticle": max(c.diameter for c in classes),
     }
+
+
+def check_port_shares(classes: list[ProppantClass], ports: list[Any]) -> None:
+    """An inlet's own shares ([ports.proppants]) name every class and sum to 1."""
+    names = sorted(c.name for c in classes)
+    for port in ports:
+        if port.proppants is None:
+            continue
+        if not classes:
+            raise HarnessError(
+                f"port {port.name}: proppants needs proppant classes ([[proppants]])"
+            )
+        if sorted(port.proppants) != names:
+            raise HarnessError(
+                f"port {port.name}: proppants must give the share of every class "
+                f"({', '.join(names)}); it gives {', '.join(port.proppants)}"
+            )
+        total = sum(port.proppants.values())
+        if abs(total - 1.0) > FRACTION_SUM_TOLERANCE:
+            raise HarnessError(
+                f"port {port.name}: the proppants' shares sum to {total:.12g}; they must sum to 1"
+            )

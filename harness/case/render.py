@@ -78,7 +78,7 @@ def template_ports(case: Case) -> list[dict[str, Any]]:
     return ports
 
 
-def class_inlets(case: Case, ports: list[dict[str, Any]]) -> list[dict[str, str]]:
+def class_inlets(case: Case, ports: list[dict[str, Any]]) -> list[dict[str, Any]]:
     """MP-PIC's inlets of a case with proppant classes (one portInjection per inlet and
     class): each inlet's patch, its slurry flow and concentration as caseParameters
     text, and the parcel basis (the concentration a parcel's particle count is for). The
@@ -93,6 +93,7 @@ def class_inlets(case: Case, ports: list[dict[str, Any]]) -> list[dict[str, str]
                 "flow": f"${p['name']}Flow",
                 "concentration": f"${p['name']}Concentration",
                 "basis": p["basis"],
+                "port": True,
             }
             for p in ports
             if p["inlet"] and p["injects"]
@@ -105,6 +106,7 @@ def class_inlets(case: Case, ports: list[dict[str, Any]]) -> list[dict[str, str]
             "flow": "#eval{ $inletVelocity*$height*$aperture }",
             "concentration": "$inletConcentration",
             "basis": "$inletConcentration",
+            "port": False,
         }
     ]
 
@@ -124,7 +126,27 @@ def class_share_context(case: Case) -> dict[str, Any]:
             tables[c.name] = table_text(*series)
             share[c.name] = f"${c.name}Share"
             basis[c.name] = f"{max(max(series[1]), 1e-12):.12g}"
-    return {"class_tables": tables, "class_share": share, "class_basis": basis}
+    # an inlet port's own shares ([ports.proppants]) over the case's: <port>_<class>Share
+    port_values, port_share, port_basis = {}, {}, {}
+    for p in case.ports:
+        if p.inlet and p.proppants:
+            for c in case.proppants:
+                key = f"{p.name}_{c.name}Share"
+                port_values[key] = f"{p.proppants[c.name]!r}"
+            port_share[p.name] = {c.name: f"${p.name}_{c.name}Share" for c in case.proppants}
+            port_basis[p.name] = {
+                c.name: f"{max(p.proppants[c.name], 1e-12):.12g}" for c in case.proppants
+            }
+        else:
+            port_share[p.name], port_basis[p.name] = dict(share), dict(basis)
+    return {
+        "class_tables": tables,
+        "class_share": share,
+        "class_basis": basis,
+        "port_share_values": port_values,
+        "port_share": port_share,
+        "port_basis": port_basis,
+    }
 
 
 def initial_parcel_groups(case: Case) -> list[dict]:
