@@ -127,28 +127,31 @@ def save(plt: Any, fig: Any, path: Path) -> Path:
     return path
 
 
+def _fraction_panel(ax: Any, res: Results, c: np.ndarray) -> Any:
+    """One slot panel of a particle fraction. RdBu_r from 0 to close packing is white at
+    cp/2: blue fluid, red bank, as the paper."""
+    return ax.imshow(
+        c,
+        origin="lower",
+        extent=_extent(res, c.shape),
+        cmap="RdBu_r",
+        vmin=0.0,
+        vmax=res.close_packing,
+        interpolation="nearest",
+        aspect="equal",
+    )
+
+
 def draw_fields(res: Results, path: Path) -> Path | None:
     """Figures 3-5 of the paper: one row per finished label, columns t ~ 1, 2, 3, 4 s."""
     times = panel_times(res.fields, bool(res.summary.get("paper_case")))
     if not times:
         return None
-    cp = res.close_packing
     plt, fig, axes = _panel_grid(len(times), 4)
     for row, (label, names) in enumerate(times.items()):
         for col, name in enumerate(names):
             ax = axes[row, col]
-            c = res.fields[label][name]
-            # RdBu_r from 0 to close packing is white at cp/2: blue fluid, red bank, as the paper
-            im = ax.imshow(
-                c,
-                origin="lower",
-                extent=_extent(res, c.shape),
-                cmap="RdBu_r",
-                vmin=0.0,
-                vmax=cp,
-                interpolation="nearest",
-                aspect="equal",
-            )
+            im = _fraction_panel(ax, res, res.fields[label][name])
             ax.set_title(f"{label}, t = {name} s", fontsize=10)
     _label_panel_axes(axes)
     fig.colorbar(im, ax=axes, label="particle volume fraction", shrink=0.9)
@@ -310,21 +313,10 @@ def draw_class_fields(res: Results, path: Path) -> Path | None:
         return None
     names = list(rows[0][1])
     plt, fig, axes = _panel_grid(len(rows), len(names))
-    cp = res.close_packing
     for r, (label, fields) in enumerate(rows):
         for k, name in enumerate(names):
             ax = axes[r, k]
-            c = fields[name]
-            im = ax.imshow(
-                c,
-                origin="lower",
-                extent=_extent(res, c.shape),
-                cmap="RdBu_r",
-                vmin=0.0,
-                vmax=cp,
-                interpolation="nearest",
-                aspect="equal",
-            )
+            im = _fraction_panel(ax, res, fields[name])
             ax.set_title(f"{label}, {name}{_final_time_suffix(res, label)}", fontsize=10)
     _label_panel_axes(axes)
     fig.colorbar(im, ax=axes, label="class particle volume fraction", shrink=0.9)

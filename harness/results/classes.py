@@ -101,23 +101,22 @@ def class_metrics(
     """`<class>.<metric>` of every class at one time (total: the sum of the classes)."""
     bank = metrics.bank_mask(total, close_packing)
     w = np.broadcast_to(aperture, total.shape)
-    volumes = {
-        name: float(np.sum(np.where(bank, c, 0.0) * w) * grid.cell_area)
+    # each class's particle volume in the bank, per column [m3]
+    columns = {
+        name: (np.where(bank, c, 0.0) * w).sum(axis=0) * grid.cell_area
         for name, c in fields.items()
     }
-    banked = sum(volumes.values())
+    banked = float(sum(col.sum() for col in columns.values()))
     out: dict[str, float] = {}
     for name, c in fields.items():
         inventory = metrics.inventory(c, grid, aperture)
-        in_bank = np.where(bank, c, 0.0) * w
+        volume = float(columns[name].sum())
         out[f"{name}.inventory"] = inventory
-        out[f"{name}.bank_volume"] = volumes[name]
-        out[f"{name}.banked_fraction"] = volumes[name] / inventory if inventory > 0 else np.nan
-        out[f"{name}.bank_share"] = volumes[name] / banked if banked > 0 else np.nan
+        out[f"{name}.bank_volume"] = volume
+        out[f"{name}.banked_fraction"] = volume / inventory if inventory > 0 else np.nan
+        out[f"{name}.bank_share"] = volume / banked if banked > 0 else np.nan
         out[f"{name}.bank_centre_x"] = (
-            float(np.sum(in_bank.sum(axis=0) * grid.x) / in_bank.sum())
-            if in_bank.sum() > 0
-            else np.nan
+            float(np.sum(columns[name] * grid.x) / volume) if volume > 0 else np.nan
         )
     return out
 
