@@ -27,6 +27,7 @@ SUBCOMMANDS = {
     "compare": "report two finished cases against each other",
     "validate": "run every verification check, a grid study and the paper table",
     "sweep": "run both methods over a list of Reynolds numbers",
+    "export": "write a finished run's fields as a ParaView time series (vtu + pvd, or xdmf)",
     "doctor": "show what is installed and built (OpenFOAM, our solvers, Python packages)",
 }
 
@@ -300,6 +301,29 @@ def _add_report(p: argparse.ArgumentParser) -> None:
         metavar="RUN_DIR",
         help="a run folder with results/ (from harness run or compare)",
     )
+    p.add_argument(
+        "--json",
+        action="store_true",
+        help="print the run's summary (results/summary.json: final metrics, run facts; "
+        "schema in harness/results/summary.schema.json) instead of rebuilding the report",
+    )
+
+
+def _add_export(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "run_dir",
+        type=Path,
+        metavar="RUN_DIR",
+        help="a run folder with results/ (from harness run or compare)",
+    )
+    p.add_argument(
+        "--format",
+        choices=("xdmf", "vtu"),
+        default="vtu",
+        help="vtu: one .vtu per time and a .pvd collection (default); xdmf: one .xdmf file",
+    )
+    p.add_argument("--out", type=Path, metavar="DIR", help="export folder (default RUN_DIR/export)")
+    p.add_argument("--force", action="store_true", help="replace an export folder an export made")
 
 
 def _add_compare(p: argparse.ArgumentParser) -> None:
@@ -415,6 +439,7 @@ def build_parser() -> argparse.ArgumentParser:
         "verify": _add_verify,
         "report": _add_report,
         "compare": _add_compare,
+        "export": _add_export,
         "validate": _add_validate,
         "sweep": _add_sweep,
     }
@@ -493,13 +518,23 @@ def _cmd_run(args: argparse.Namespace) -> int:
             )
         outcome = pipeline.rerun(args.case_dir, args.quiet, args.watchdog)
     else:
+        from . import api
+
         case = _case_from_args(args, args.re)
         methods = KEYS if args.method == "both" else (args.method,)
         case.validate(methods)
         _check_seeds(case, methods, args.seeds)
-        outcome = pipeline.run(
-            case, args.method, args.out, args.force, args.quiet, args.watchdog, args.seeds
+        result = api.simulate(
+            case,
+            args.out,
+            method=args.method,
+            seeds=args.seeds,
+            force=args.force,
+            quiet=args.quiet,
+            watchdog=args.watchdog,
         )
+        assert result.outcome is not None  # a run, not a folder read back
+        outcome = result.outcome
     print("\n".join(outcome.lines()))
     return 0 if outcome.ok and outcome.report else 1
 
@@ -525,9 +560,16 @@ def _cmd_render(args: argparse.Namespace) -> int:
 
 def _cmd_report(args: argparse.Namespace) -> int:
     from .folders import existing
+
+    run_dir = existing(args.run_dir)
+    if args.json:
+        from .results.store import load_summary, summary_json
+
+        print(summary_json(load_summary(run_dir / "results")))
+        return 0
     from .report.run_report import build_report
 
-    print(build_report(existing(args.run_dir)))
+    print(build_report(run_dir))
     return 0
 
 
@@ -551,6 +593,13 @@ def _cmd_compare(args: argparse.Namespace) -> int:
     for c in failed:
         print(f"harness: {c.label} ({c.case_dir}) has no results: {c.message}", file=sys.stderr)
     return 1 if failed else 0
+
+
+def _cmd_export(args: argparse.Namespace) -> int:
+    from .results.export import export
+
+    print(export(args.run_dir, args.format, args.out, args.force))
+    return 0
 
 
 def _cmd_validate(args: argparse.Namespace) -> int:
@@ -769,6 +818,7 @@ COMMANDS = {
     "verify": _cmd_verify,
     "report": _cmd_report,
     "compare": _cmd_compare,
+    "export": _cmd_export,
     "validate": _cmd_validate,
     "sweep": _cmd_sweep,
 }

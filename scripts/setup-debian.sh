@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Install the Debian packages the harness needs, only those that are missing.
 # OpenFOAM v1912 (binaries, libraries, etc tree), the compiler and flex for wmake,
-# OpenMPI headers for parallel builds, and the EGL/GL libraries for off-screen figures.
+# OpenMPI headers for parallel builds, the EGL/GL libraries for off-screen figures, and
+# Chromium, in which the tests open the report (tests/test_browser.py).
 set -euo pipefail
 
 packages=(openfoam g++ make flex libopenmpi-dev openmpi-bin libegl1 libgl1-mesa-dri
-          libglx-mesa0 dpkg-dev python3-venv)
+          libglx-mesa0 dpkg-dev python3-venv chromium)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -80,7 +80,19 @@ class Case:
     method_parameters: dict[str, dict[str, Any]] = field(default_factory=dict)
 
     # -- building -----------------------------------------------------------------------------
+    @classmethod
+    def paper(cls, re: float = 1000.0) -> Case:
+        """The paper's Table 1 slot at Reynolds number re (muFluid follows re)."""
+        return paper_case(re)
+
+    @classmethod
+    def from_file(cls, path: str | Path) -> Case:
+        """A case file (cases/*.toml), checked as `harness run --case` checks it."""
+        return load_case(path)
+
     def set(self, name: str, value: Any) -> None:
+        """One registry entry (SI units) of its registry type; its range and relations are
+        checked by validate(), which every run calls before it writes anything."""
         self.parameters[name] = coerce(name, value)
 
     def set_classes(self, classes: list[ProppantClass]) -> None:

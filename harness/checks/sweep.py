@@ -23,6 +23,7 @@ from ..case.case import Case
 from ..report.blocks import Figure, Table, Text, fmt
 from ..report.figures import DPI, pyplot
 from ..report.page import Section, write_page
+from ..report.thumbnails import gallery
 from ..results.ensemble import CI
 from ..results.metrics import DEFINITIONS
 from .study import (
@@ -100,13 +101,68 @@ def analyse_sweep(
     return SweepResult(table, threshold, cross, band, relative_uncertainty, source, failed)
 
 
+def ensemble_half_width(table: pd.DataFrame) -> np.ndarray | None:
+    """The seed ensembles' 95 % half-width of the difference at each Re; None without."""
+    half = f"{DIFFERENCE_METRIC}{CI}"
+    if half not in table:
+        return None
+    h = table[half].to_numpy(dtype=float)
+    return h if np.isfinite(h).any() else None
+
+
+def crossover_band(result: SweepResult) -> tuple[float, float] | None:
+    """The span the crossover's uncertainty shades: crossover_range, with an end whose curve
+    never crosses inside the sweep put at the swept range's edge (the band is open there);
+    None without an uncertainty or a crossing."""
+    lo, hi = result.crossover_range
+    swept = result.table.dropna(subset=[DIFFERENCE_METRIC]).reynolds
+    if (lo is None and hi is None) or swept.empty:
+        return None
+    return (
+        float(lo) if lo is not None else float(swept.min()),
+        float(hi) if hi is not None else float(swept.max()),
+    )
+
+
+def _grid_source(result: SweepResult) -> str:
+    return "given" if result.uncertainty_source.startswith("given") else "grid-study"
+
+
+def caption(result: SweepResult) -> str:
+    """What draw shows, in the order of its legend."""
+    t = result.table.dropna(subset=[DIFFERENCE_METRIC])
+    parts = ["Method difference against Re, log scale"]
+    if result.relative_uncertainty:
+        parts.append(
+            f"bars: the {_grid_source(result)} relative uncertainty "
+            f"(±{result.relative_uncertainty:.2g})"
+        )
+    if ensemble_half_width(t) is not None:
+        parts.append("shaded around the curve: the seed ensembles' 95 % confidence interval")
+    parts.append(f"dashed: the threshold {result.threshold:g}")
+    if result.crossover is not None:
+        parts.append(f"red line: the crossover, Re {result.crossover:.3g}")
+    band = crossover_band(result)
+    if band is not None:
+        open_end = (
+            " (open: its upper end is beyond the swept Re)"
+            if result.crossover_range[1] is None
+            else ""
+        )
+        parts.append(
+            f"red span: the crossover's range, Re {band[0]:.3g} to {band[1]:.3g}{open_end}, "
+            "the uncertainties in quadrature"
+        )
+    return "; ".join(parts) + "."
+
+
 def draw(result: SweepResult, path: Path) -> Path:
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.5, 4))
     t = result.table.dropna(subset=[DIFFERENCE_METRIC]).sort_values("reynolds")
     d = t[DIFFERENCE_METRIC].to_numpy()
-    u = combined_uncertainty(t, result.relative_uncertainty)
-    err = d * u if u is not None else None
+    # the bars are the grid study's alone: the ensembles' part has its own band below
+    err = d * result.relative_uncertainty if result.relative_uncertainty else None
     ax.errorbar(
         t.reynolds,
         d,
@@ -115,12 +171,17 @@ def draw(result: SweepResult, path: Path) -> Path:
         capsize=3,
         label="smoothed mean |C - alpha_p| at the end",
     )
+    half = ensemble_half_width(t)
+    if half is not None:
+        ax.fill_between(
+            t.reynolds, d - half, d + half, color="C0", alpha=0.2, label="95 % CI (seeds)"
+        )
     ax.axhline(result.threshold, color="grey", ls="--", label=f"threshold {result.threshold:g}")
     if result.crossover is not None:
         ax.axvline(result.crossover, color="C3", label=f"crossover Re {result.crossover:.3g}")
-        lo, hi = result.crossover_range
-        if lo is not None and hi is not None:
-            ax.axvspan(lo, hi, color="C3", alpha=0.15, label="uncertainty (grid study)")
+    band = crossover_band(result)
+    if band is not None:
+        ax.axvspan(*band, color="C3", alpha=0.15, label="crossover uncertainty")
     if len(t):
         ax.set_xscale("log")
     else:  # no Re has both methods finished: say so instead of an empty log axis
@@ -142,6 +203,24 @@ def draw(result: SweepResult, path: Path) -> Path:
     return path
 
 
+def _range_text(result: SweepResult) -> str:
+    """The crossover's range for the page's text; there is one with a grid study, with seed
+    ensembles or with both."""
+    lo, hi = result.crossover_range
+    if lo is None and hi is None:
+        return ""
+    relative = (
+        f"relative {result.relative_uncertainty:.2g}, "
+        if result.relative_uncertainty is not None
+        else ""
+    )
+    upper = fmt(hi) if hi is not None else "beyond the swept range"
+    return (
+        f", between Re {fmt(lo)} and {upper} with its uncertainty "
+        f"({relative}{result.uncertainty_source})"
+    )
+
+
 def write(result: SweepResult, out_dir: Path, title: str) -> Path:
     out_dir = Path(out_dir)
     result.table.to_csv(out_dir / "sweep.csv", index=False)
@@ -158,7 +237,6 @@ def write(result: SweepResult, out_dir: Path, title: str) -> Path:
     table = Table(
         cols, [[fmt(r.get(c)) for c in cols] for r in result.table.to_dict(orient="records")]
     )
-    lo, hi = result.crossover_range
     text = (
         f"Crossover (method difference rises through {result.threshold:g}): "
         + (
@@ -166,12 +244,7 @@ def write(result: SweepResult, out_dir: Path, title: str) -> Path:
             if result.crossover is not None
             else "not within the swept range"
         )
-        + (
-            f", between Re {fmt(lo)} and {fmt(hi)} with the grid-study uncertainty "
-            f"(relative {result.relative_uncertainty:.2g}, {result.uncertainty_source})"
-            if result.relative_uncertainty is not None
-            else ""
-        )
+        + _range_text(result)
         + "."
     )
     secs = [
@@ -184,11 +257,7 @@ def write(result: SweepResult, out_dir: Path, title: str) -> Path:
                     "concentration)."
                 ),
                 Text(text),
-                Figure(
-                    figure,
-                    "Method difference against Re, log scale; bars: grid-study uncertainty.",
-                    "sweep.png",
-                ),
+                Figure(figure, caption(result), "sweep.png"),
                 table,
             ],
         )
@@ -206,12 +275,9 @@ def write(result: SweepResult, out_dir: Path, title: str) -> Path:
                 ],
             )
         )
-    secs.append(
-        Section(
-            "Per-Re reports",
-            [Text("  ".join(f"{folder_name(r)}/index.html" for r in result.table.reynolds))],
-        )
-    )
+    # every swept Re by name, a thumbnail for each that finished, each linked to its report
+    runs = {f"Re {r:g}": out_dir / folder_name(r) for r in result.table.reynolds}
+    secs.append(Section("Per-Re reports", [gallery(runs, out_dir)]))
     return write_page(out_dir, title, secs)
 
 

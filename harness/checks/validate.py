@@ -25,13 +25,15 @@ from .. import paper
 from ..case.case import paper_case
 from ..case.methods import CONCENTRATION, KEYS, METHODS, MPPIC
 from ..errors import HarnessError
-from ..report.blocks import Table, Text, fmt
+from ..report.blocks import Block, Table, Text, fmt
 from ..report.page import Section, write_page
+from ..report.thumbnails import gallery
 from ..results.ensemble import CI
 from .study import (
     DIFFERENCE_METRIC,
     GRIDS,
     final_difference,
+    folder_name,
     grid_study,
     run_reynolds,
     time_step_study,
@@ -489,6 +491,16 @@ def laboratory_rows(mode: str, out_dir: Path, quiet: bool, watchdog: float) -> l
 # ------------------------------------------------------------------ report
 
 
+def paper_thumbnails(out_dir: Path) -> list[Block]:
+    """The paper runs' thumbnails (paper_rows runs them into out_dir/paper/re-N/), each
+    linked to its run's report; none when the paper runs did not start."""
+    runs = out_dir / "paper"
+    if not runs.is_dir():
+        return []
+    named = {f"Re {re:g}": runs / folder_name(re) for re in sorted(paper.REYNOLDS)}
+    return [gallery(named, out_dir)]
+
+
 def write(v: Validation, out_dir: Path) -> Path:
     (out_dir / "validation.json").write_text(json.dumps(v.to_json(), indent=2, default=float))
 
@@ -535,6 +547,8 @@ def write(v: Validation, out_dir: Path) -> Path:
                 ],
             )
         )
+        if section == "paper":
+            secs[-1].blocks += paper_thumbnails(out_dir)
     grid_rows = [
         [
             g["method"],

@@ -170,3 +170,76 @@ class Failure:
             f"Case folder: `{self.case_dir}`\n\nLast lines of the log:\n\n"
             f"{fence}\n{tail}\n{fence}"
         )
+
+
+@dataclass(frozen=True)
+class Thumbnail:
+    """One tile of a Gallery: a small PNG linking to a page. path None: nothing to show (a
+    run that failed), the caption says why; link None: no page to link to."""
+
+    path: Path | None
+    caption: str
+    link: str | None
+    #: the PNG's path relative to the page, for the Markdown
+    relative: str = ""
+
+
+@dataclass(frozen=True)
+class Gallery:
+    """Small figures in a grid, each linking to its own page (a sweep's per-Re reports). The
+    grid's style is inline so the block needs nothing from the page's CSS."""
+
+    tiles: tuple[Thumbnail, ...]
+    caption: str
+
+    def html(self) -> str:
+        e = html.escape
+        tiles = []
+        for t in self.tiles:
+            if t.path is not None:
+                data = base64.b64encode(t.path.read_bytes()).decode("ascii")
+                body = f'<img src="data:image/png;base64,{data}" alt="{e(t.caption)}">'
+            else:
+                body = '<p class="note">no fields to show</p>'
+            caption = e(t.caption)
+            if t.link is not None:
+                body = f'<a href="{e(t.link)}">{body}</a>'
+                caption = f'<a href="{e(t.link)}">{caption}</a>'
+            tiles.append(
+                f'<figure class="thumbnail" style="margin:0">{body}'
+                f"<figcaption>{caption}</figcaption></figure>"
+            )
+        return (
+            '<div class="gallery" style="display:grid;gap:0.8em;'
+            'grid-template-columns:repeat(auto-fill,minmax(330px,1fr))">'
+            + "".join(tiles)
+            + f"</div><p>{e(self.caption)}</p>"
+        )
+
+    def markdown(self) -> str:
+        lines = []
+        for t in self.tiles:
+            if t.path is not None:
+                image = f"![{t.caption}]({t.relative})"
+                lines.append(f"[{image}]({t.link}) {t.caption}" if t.link else image)
+            else:
+                lines.append(f"{t.caption} ([report]({t.link}))" if t.link else t.caption)
+        return "\n\n".join(lines + [self.caption])
+
+
+@dataclass(frozen=True)
+class Link:
+    """A file beside the page (an animation, an export), linked by its relative path."""
+
+    text: str
+    relative: str
+    note: str = ""
+
+    def html(self) -> str:
+        e = html.escape
+        note = f" {e(self.note)}" if self.note else ""
+        return f'<p><a href="{e(self.relative)}">{e(self.text)}</a>{note}</p>'
+
+    def markdown(self) -> str:
+        note = f" {self.note}" if self.note else ""
+        return f"[{self.text}]({self.relative}){note}"

@@ -15,6 +15,11 @@ from ..results.store import Results
 from .blocks import fmt
 
 DPI = 110
+#: Colour maps of every fraction and difference picture (static figures, the time explorer,
+#: the animation): RdBu_r from 0 to close packing is white at cp/2, blue fluid and red bank
+#: as in the paper.
+FRACTION_CMAP = "RdBu_r"
+DIFFERENCE_CMAP = "PuOr_r"
 #: The paper's Figures 3-5 show t = 1, 2, 3, 4 s.
 PAPER_TIMES = (1.0, 2.0, 3.0, 4.0)
 #: name -> caption of every figure of a run report, in page order.
@@ -87,7 +92,7 @@ def pyplot() -> Any:
     return plt
 
 
-def _colour(res: Results, label: str) -> Any:
+def label_colour(res: Results, label: str) -> Any:
     # one colour per label, the same in every figure
     plt = pyplot()
     return plt.get_cmap("tab10")(res.labels.index(label) % 10)
@@ -127,14 +132,14 @@ def save(plt: Any, fig: Any, path: Path) -> Path:
     return path
 
 
-def _fraction_panel(ax: Any, res: Results, c: np.ndarray) -> Any:
+def fraction_panel(ax: Any, res: Results, c: np.ndarray) -> Any:
     """One slot panel of a particle fraction. RdBu_r from 0 to close packing is white at
     cp/2: blue fluid, red bank, as the paper."""
     return ax.imshow(
         c,
         origin="lower",
         extent=_extent(res, c.shape),
-        cmap="RdBu_r",
+        cmap=FRACTION_CMAP,
         vmin=0.0,
         vmax=res.close_packing,
         interpolation="nearest",
@@ -151,7 +156,7 @@ def draw_fields(res: Results, path: Path) -> Path | None:
     for row, (label, names) in enumerate(times.items()):
         for col, name in enumerate(names):
             ax = axes[row, col]
-            im = _fraction_panel(ax, res, res.fields[label][name])
+            im = fraction_panel(ax, res, res.fields[label][name])
             ax.set_title(f"{label}, t = {name} s", fontsize=10)
     _label_panel_axes(axes)
     fig.colorbar(im, ax=axes, label="particle volume fraction", shrink=0.9)
@@ -177,7 +182,7 @@ def draw_difference(res: Results, path: Path) -> Path | None:
             d,
             origin="lower",
             extent=_extent(res, d.shape),
-            cmap="PuOr_r",
+            cmap=DIFFERENCE_CMAP,
             vmin=-cp,
             vmax=cp,
             interpolation="nearest",
@@ -198,24 +203,25 @@ def _band(ax: Any, df: Any, x: str, key: str, colour: Any) -> None:
         )
 
 
-def _time_series(
+def time_series_figure(
     res: Results,
-    path: Path,
     lines: dict[str, tuple[str, str]],
     ylabel: str,
     top: float,
     extra: Any = None,
-) -> Path | None:
-    """Metrics against time, one colour per label, one style per metric (key -> (style,
-    legend name)), with an ensemble's 95 % bands; extra(ax) draws anything more."""
+    size: tuple[float, float] = (7, 4),
+) -> tuple[Any, Any, Any] | None:
+    """(plt, fig, ax) of metrics against time, one colour per label, one style per metric
+    (key -> (style, legend name)), with an ensemble's 95 % bands; extra(ax) draws anything
+    more. None when no label has the metrics."""
     series = [(lb, res.rows_for(res.metrics, lb)) for lb in res.labels]
     series = [(lb, df) for lb, df in series if not df.empty and all(k in df for k in lines)]
     if not series:
         return None
     plt = pyplot()
-    fig, ax = plt.subplots(figsize=(7, 4), layout="constrained")
+    fig, ax = plt.subplots(figsize=size, layout="constrained")
     for label, df in series:
-        colour = _colour(res, label)
+        colour = label_colour(res, label)
         for key, (style, name) in lines.items():
             ax.plot(df["time"], df[key], style, color=colour, label=f"{label}, {name}")
             _band(ax, df, "time", key, colour)
@@ -227,6 +233,21 @@ def _time_series(
     ax.set_xlim(left=0)
     ax.grid(alpha=0.3)
     ax.legend(fontsize="small" if len(lines) > 2 else None)
+    return plt, fig, ax
+
+
+def _time_series(
+    res: Results,
+    path: Path,
+    lines: dict[str, tuple[str, str]],
+    ylabel: str,
+    top: float,
+    extra: Any = None,
+) -> Path | None:
+    drawn = time_series_figure(res, lines, ylabel, top, extra)
+    if drawn is None:
+        return None
+    plt, fig, _ = drawn
     return save(plt, fig, path)
 
 
@@ -272,7 +293,7 @@ def draw_bank_profile(res: Results, path: Path) -> Path | None:
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(8, 3.2), layout="constrained")
     for label, df in series:
-        colour = _colour(res, label)
+        colour = label_colour(res, label)
         # the cell count per column as steps (the cells), the area-equivalent height as a line
         ax.plot(
             df["x"],
@@ -316,7 +337,7 @@ def draw_class_fields(res: Results, path: Path) -> Path | None:
     for r, (label, fields) in enumerate(rows):
         for k, name in enumerate(names):
             ax = axes[r, k]
-            im = _fraction_panel(ax, res, fields[name])
+            im = fraction_panel(ax, res, fields[name])
             ax.set_title(f"{label}, {name}{_final_time_suffix(res, label)}", fontsize=10)
     _label_panel_axes(axes)
     fig.colorbar(im, ax=axes, label="class particle volume fraction", shrink=0.9)

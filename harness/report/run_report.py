@@ -15,7 +15,9 @@ import numpy as np
 
 from ..results.ensemble import CI
 from ..results.store import Results, load_results
-from .blocks import Block, Definitions, Failure, Figure, Note, Table, Text, fmt
+from . import animation
+from .blocks import Block, Definitions, Failure, Figure, Link, Note, Table, Text, fmt
+from .explorer import explorer
 from .figures import CAPTIONS, draw_figures
 from .page import Section, write_page
 
@@ -206,7 +208,11 @@ def failures(res: Results) -> list[Failure]:
     return out
 
 
-def sections(res: Results, figures: dict[str, Path]) -> list[Section]:
+def _size(path: Path) -> str:
+    return f"{path.stat().st_size / 1024:.0f} kB"
+
+
+def sections(res: Results, figures: dict[str, Path], movie: Path | None = None) -> list[Section]:
     def figure(name: str) -> Figure:
         return Figure(figures[name], CAPTIONS[name], f"figures/{name}.png")
 
@@ -222,6 +228,18 @@ def sections(res: Results, figures: dict[str, Path]) -> list[Section]:
     if len(res.labels) == 2 and "difference" not in figures:
         field_blocks.append(Note("No difference map: it needs both methods finished."))
     out.append(Section("Fields", field_blocks))
+    timeline = explorer(res)
+    if timeline is not None:
+        blocks_in_time: list[Block] = [timeline]
+        if movie is not None:
+            blocks_in_time.append(
+                Link(
+                    "Animation of the run",
+                    f"figures/{movie.name}",
+                    f"(GIF, {_size(movie)}: both methods stacked, and their difference).",
+                )
+            )
+        out.append(Section("Through time", blocks_in_time))
     out.append(
         Section(
             "Fronts and bank",
@@ -303,8 +321,10 @@ def build_report(out_dir: Path) -> Path:
         old.unlink(missing_ok=True)
     for name in CAPTIONS:
         (out_dir / "figures" / f"{name}.png").unlink(missing_ok=True)
+    (out_dir / "figures" / animation.FILE).unlink(missing_ok=True)
     res = load_results(out_dir / "results")
     figures = draw_figures(res, out_dir / "figures")
+    movie = animation.draw_animation(res, out_dir / "figures" / animation.FILE)
     title = str(res.summary.get("title", "proppant transport report"))
     subtitle = f"Created {res.summary.get('created', '')}; methods: {', '.join(res.labels)}."
-    return write_page(out_dir, title, sections(res, figures), subtitle)
+    return write_page(out_dir, title, sections(res, figures, movie), subtitle)

@@ -3,7 +3,8 @@
 out_dir/results/
   summary.json       labels, per-case status and metadata, parameters, grid (and each
                      label's nx, ny: grids), versions, metric definitions, the paper's
-                     numbers beside ours
+                     numbers beside ours, each label's final metrics and written times;
+                     versioned (schema_version), its schema in summary.schema.json
   metrics.csv        one row per label and written time (results.measure; with proppant
                      classes also <class>.<metric>, results/classes.py)
   difference.csv     two finished cases: metrics.difference at their common times, on
@@ -35,6 +36,11 @@ from ..toolchain import Toolchain
 from . import classes, metrics
 from .ensemble import Ensemble, aggregate
 from .measure import Measured, difference_table, measure_case
+
+#: summary.json's layout version: raised whenever a key changes meaning or goes away
+#: (adding a key keeps it). Its JSON Schema is SCHEMA_FILE.
+SUMMARY_SCHEMA_VERSION = 2
+SCHEMA_FILE = Path(__file__).with_name("summary.schema.json")
 
 
 def versions() -> dict[str, str]:
@@ -74,6 +80,41 @@ def _profile(c: Measured) -> pd.DataFrame:
             **shares,
         }
     )
+
+
+def _strict(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {k: _strict(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_strict(v) for v in value]
+    return _number_or_none(value)
+
+
+def summary_json(summary: dict[str, Any]) -> str:
+    """summary as strict JSON (NaN and infinities as null), as summary.json holds it."""
+    return json.dumps(_strict(summary), indent=2, default=_json_default, allow_nan=False)
+
+
+def _number_or_none(value: Any) -> Any:
+    # strict JSON has no NaN: a metric that is undefined (no bank yet) is null
+    if isinstance(value, (float, np.floating)) and not np.isfinite(value):
+        return None
+    return value.item() if isinstance(value, (np.floating, np.integer)) else value
+
+
+def final_metrics(table: pd.DataFrame, labels: list[str]) -> dict[str, dict[str, Any]]:
+    """Each label's metrics at its last written time (an ensemble's mean and its
+    <metric>_ci95 half-widths), NaN as null."""
+    out: dict[str, dict[str, Any]] = {}
+    if table.empty or "label" not in table:
+        return out
+    for label in labels:
+        rows = table[table["label"] == label].sort_values("time")
+        if rows.empty:
+            continue
+        last = rows.iloc[-1].drop(labels=["label"])
+        out[label] = {str(k): _number_or_none(v) for k, v in last.items()}
+    return out
 
 
 def _case_summary(c: Measured) -> dict[str, Any]:
@@ -147,6 +188,7 @@ def write_results(cases: list[Measured], out_dir: Path, title: str) -> pd.DataFr
     grid = cases[0].require_grid()
     params = cases[0].params
     summary = {
+        "schema_version": SUMMARY_SCHEMA_VERSION,
         "title": title,
         "created": clock.strftime("%Y-%m-%dT%H:%M:%S%z"),
         "labels": labels,
@@ -180,9 +222,24 @@ def write_results(cases: list[Measured], out_dir: Path, title: str) -> pd.DataFr
         if str(params.get("experiment", "")) in experiments.EXPERIMENTS
         else None,
         "paper": paper.run_rows(params, {c.label: c.method.key for c in cases}, table),
+        # what a script wants without parsing the CSVs
+        "final": final_metrics(table, labels),
+        "final_difference": _final_difference(results / "difference.csv"),
+        "written_times": {c.label: [float(t) for t in c.times] for c in finished},
     }
-    (results / "summary.json").write_text(json.dumps(summary, indent=2, default=_json_default))
+    (results / "summary.json").write_text(summary_json(summary))
     return table
+
+
+def _final_difference(path: Path) -> dict[str, Any] | None:
+    """The methods' difference at their last common time (None with one method)."""
+    if not path.is_file():
+        return None
+    table = pd.read_csv(path)
+    if table.empty:
+        return None
+    last = table.sort_values("time").iloc[-1]
+    return {str(k): _number_or_none(v) for k, v in last.items()}
 
 
 @dataclass
@@ -328,3 +385,18 @@ def _read_fields(path: Path, labels: list[str]) -> dict[str, dict[str, np.ndarra
         for lb in labels
         if lb in found
     }
+
+
+def load_summary(results: Path) -> dict[str, Any]:
+    """summary.json of a results folder as the current schema has it: a folder written
+    before version 2 gets its final metrics and written times from metrics.csv and
+    fields.npz (what `harness report --json` prints)."""
+    res = load_results(results)
+    summary = dict(res.summary)
+    if summary.get("schema_version") == SUMMARY_SCHEMA_VERSION:
+        return summary
+    summary["schema_version"] = SUMMARY_SCHEMA_VERSION
+    summary["final"] = final_metrics(res.metrics, res.labels)
+    summary["final_difference"] = _final_difference(Path(results) / "difference.csv")
+    summary["written_times"] = {lb: [float(t) for t in times] for lb, times in res.fields.items()}
+    return summary
