@@ -83,6 +83,18 @@ class Run:
         """time [s] -> particle volume fraction, shape (ny, nx), row 0 at the bottom."""
         return {float(t): c for t, c in self.results.fields.get(self.label(method), {}).items()}
 
+    def export(self, fmt: str = "vtu", out: str | Path | None = None, force: bool = False) -> Path:
+        """The fields as a ParaView time series (`harness export`): the file to open."""
+        from .results.export import export
+
+        return export(self.folder, fmt, Path(out) if out is not None else None, force)
+
+    def rebuild_report(self) -> Path:
+        """index.html, report.md and the figures again from results/ (`harness report`)."""
+        from .report.run_report import build_report
+
+        return build_report(self.folder)
+
     def method_key(self, method: str) -> str:
         record = by_label(self.label(method))
         return record.key if record is not None else self.label(method)

@@ -157,3 +157,18 @@ def test_api_errors_name_what_is_wrong(example, tmp_path):
     assert not (tmp_path / "bad").exists()
     with pytest.raises(HarnessError, match="not a finished run folder"):
         harness.load(tmp_path)
+
+
+def test_a_run_exports_its_fields_and_rebuilds_its_report(example, tmp_path):
+    import meshio
+
+    _, folder = example
+    result = harness.load(folder)
+    pvd = result.export(out=tmp_path / "paraview")
+    assert pvd == tmp_path / "paraview" / "fields.pvd"
+    last = meshio.read(sorted((tmp_path / "paraview").glob("*.vtu"))[-1])
+    exported = last.cell_data["fraction.mppic"][0]
+    assert exported.size == 400
+    assert sorted(exported) == pytest.approx(sorted(result.fields("mppic")[2.0].ravel()))
+    (folder / "index.html").unlink()
+    assert result.rebuild_report() == folder / "index.html" and result.report.is_file()

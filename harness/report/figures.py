@@ -107,14 +107,19 @@ def _extent(res: Results, shape: tuple[int, int]) -> list[float]:
 def _panel_grid(nrows: int, ncols: int) -> tuple[Any, Any, Any]:
     """A figure of nrows x ncols slot panels (the slot is 4:1) with room for one colour bar."""
     plt = pyplot()
+    width, height = 3.4 * ncols + 1.0, 0.75 + 1.05 * nrows
     fig, axes = plt.subplots(
-        nrows,
-        ncols,
-        figsize=(3.4 * ncols + 1.0, 0.75 + 1.05 * nrows),
-        squeeze=False,
-        layout="constrained",
-        sharex=True,
-        sharey=True,
+        nrows, ncols, figsize=(width, height), squeeze=False, sharex=True, sharey=True
+    )
+    # fixed margins in inches, not a layout engine: constrained layout took half of the
+    # report's drawing time (a second per figure of panels)
+    fig.subplots_adjust(
+        left=0.6 / width,
+        right=1 - 0.85 / width,  # the colour bar's ticks and label
+        bottom=0.45 / height,
+        top=1 - 0.25 / height,
+        wspace=0.12,
+        hspace=0.3 / 1.05 * nrows / max(nrows - 1, 1) if nrows > 1 else 0.2,
     )
     return plt, fig, axes
 
@@ -159,7 +164,7 @@ def draw_fields(res: Results, path: Path) -> Path | None:
             im = fraction_panel(ax, res, res.fields[label][name])
             ax.set_title(f"{label}, t = {name} s", fontsize=10)
     _label_panel_axes(axes)
-    fig.colorbar(im, ax=axes, label="particle volume fraction", shrink=0.9)
+    fig.colorbar(im, ax=axes, label="particle volume fraction", shrink=0.9, fraction=0.03, pad=0.02)
     return save(plt, fig, path)
 
 
@@ -190,7 +195,7 @@ def draw_difference(res: Results, path: Path) -> Path | None:
         )
         ax.set_title(f"{a} − {b}, t = {name} s", fontsize=10)
     _label_panel_axes(axes)
-    fig.colorbar(im, ax=axes, label="fraction difference", shrink=0.9)
+    fig.colorbar(im, ax=axes, label="fraction difference", shrink=0.9, fraction=0.03, pad=0.02)
     return save(plt, fig, path)
 
 
@@ -340,7 +345,9 @@ def draw_class_fields(res: Results, path: Path) -> Path | None:
             im = fraction_panel(ax, res, fields[name])
             ax.set_title(f"{label}, {name}{_final_time_suffix(res, label)}", fontsize=10)
     _label_panel_axes(axes)
-    fig.colorbar(im, ax=axes, label="class particle volume fraction", shrink=0.9)
+    fig.colorbar(
+        im, ax=axes, label="class particle volume fraction", shrink=0.9, fraction=0.03, pad=0.02
+    )
     return save(plt, fig, path)
 
 
