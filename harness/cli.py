@@ -6,6 +6,7 @@ import argparse
 import copy
 import json
 import math
+import os
 import signal
 import sys
 from collections.abc import Callable
@@ -882,6 +883,11 @@ def main(argv: list[str] | None = None) -> int:
             file=sys.stderr,
         )
         return 128 + int(signum)
+    except BrokenPipeError:
+        # whoever read our output stopped (`| head`): not a failure of ours; stdout goes to
+        # /dev/null so that the interpreter's last flush does not fail again
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 128 + int(signal.SIGPIPE)
     except Exception as exc:
         return _internal_error(exc)
     finally:

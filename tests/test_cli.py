@@ -102,3 +102,20 @@ def test_bad_flag_values_name_the_flag_and_the_range(tmp_path, value, message):
     out = run_cli("run", "--re", value, "--out", str(tmp_path / "x"))
     assert out.returncode == 2 and message in out.stderr
     assert not (tmp_path / "x").exists()
+
+
+def test_output_cut_short_by_a_pipe_is_not_an_internal_error(tmp_path):
+    """`harness report RUN --json | head`: the reader leaves; the harness exits quietly
+    with SIGPIPE's status instead of reporting a bug of its own."""
+    from test_report import write_results
+
+    run = write_results(tmp_path / "run", {"concentration": "ok", "MP-PIC": "ok"})
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "harness", "report", str(run), "--json"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
+    proc.stdout.close()  # before the harness writes a byte
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 141, err
+    assert b"internal error" not in err and b"Traceback" not in err

@@ -113,6 +113,15 @@ def test_validate_quick_passes_and_writes_its_report(tmp_path):
     assert sum(c["passed"] is True for c in lab) == 2
     assert any(c["passed"] is None and c["name"].startswith("bank_area_norm") for c in lab)
     assert "Laboratory experiment" in html
+    # a study member's results are written without its page (the study reads metrics.csv);
+    # the paper runs, which the page links, have theirs
+    members = sorted((tmp_path / "val" / "grid-study").glob("grid-*"))
+    assert len(members) == 3
+    for member in members:
+        assert (member / "results" / "metrics.csv").is_file()
+        assert not (member / "index.html").exists()
+    for re in (10, 100, 1000):
+        assert (tmp_path / "val" / "paper" / f"re-{re}" / "index.html").is_file()
 
 
 def test_validate_exits_non_zero_when_a_check_misses(tmp_path, monkeypatch, capsys):

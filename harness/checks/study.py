@@ -98,7 +98,8 @@ def refinement_study(
         raise HarnessError("a refinement study needs three cases")
     if ratio < 1.3:
         raise HarnessError(f"a refinement study needs a ratio of at least 1.3, got {ratio:g}")
-    pipeline.run_batch(cases, out_dir, quiet, watchdog, methods=methods)
+    # the study reads each member's metrics.csv: a page per member would cost seconds each
+    pipeline.run_batch(cases, out_dir, quiet, watchdog, methods=methods, report=False)
     finals = []
     for folder_name_ in cases:
         folder = Path(out_dir) / folder_name_

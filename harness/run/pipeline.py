@@ -100,6 +100,8 @@ class RunOutcome:
     summaries: list[MethodSummary]
     report: Path | None = None
     report_error: str = ""
+    #: the results were written without their page (a study member)
+    skipped_report: bool = False
 
     @property
     def ok(self) -> bool:
@@ -111,6 +113,8 @@ class RunOutcome:
             out.append(f"report: {self.report}")
         elif self.report_error:
             out.append(f"report not built: {self.report_error}")
+        elif self.skipped_report:
+            out.append(f"report: not built (a study member; harness report {self.run_dir})")
         out.append(f"run folder: {self.run_dir}")
         return out
 
@@ -270,11 +274,16 @@ def _run_with_display(
 
 
 def analyse(
-    case_dirs: dict[str, Path], results: dict[str, RunResult], out_dir: Path, title: str
+    case_dirs: dict[str, Path],
+    results: dict[str, RunResult],
+    out_dir: Path,
+    title: str,
+    report: bool = True,
 ) -> RunOutcome:
     """Read, measure, compare and report finished cases into out_dir: the cases of one
-    method are its ensemble's members (one case: no ensemble). A failure here keeps every
-    computed result on disk and is reported in the outcome."""
+    method are its ensemble's members (one case: no ensemble). report=False writes the
+    results only (a study member: `harness report` builds its page). A failure here keeps
+    every computed result on disk and is reported in the outcome."""
     by_method: dict[str, list[str]] = {}
     for folder, path in case_dirs.items():
         by_method.setdefault(method_of(path).key, []).append(folder)
@@ -306,6 +315,10 @@ def analyse(
             summaries[key].parcels = data.parcels
             summaries[key].ranks = getattr(data, "ranks", 1)
             summaries[key].imbalance = getattr(data, "parcel_imbalance", None)
+        if not report:
+            return RunOutcome(
+                Path(out_dir), list(summaries.values()), None, "", skipped_report=True
+            )
         return RunOutcome(Path(out_dir), list(summaries.values()), build_report(out_dir))
     except (HarnessError, OSError, ValueError, KeyError) as exc:
         return RunOutcome(
@@ -397,9 +410,11 @@ def run_batch(
     watchdog: float = 300.0,
     methods: tuple[str, ...] = KEYS,
     seeds: int = 1,
+    report: bool = True,
 ) -> dict[str, RunOutcome]:
     """Several cases (sweeps, grid studies): each into out_dir/<key>/ (replaced), every
-    solver of the batch in one queue with one per core, then each folder analysed."""
+    solver of the batch in one queue with one per core, then each folder analysed (and
+    reported, unless report=False)."""
     toolchain = Toolchain.locate()
     _solvers_ready(methods, toolchain)
     jobs: dict[tuple[str, str], Path] = {}
@@ -418,6 +433,7 @@ def run_batch(
                 {name: r for (k, name), r in results.items() if k == key},
                 Path(out_dir) / key,
                 _title(case),
+                report,
             )
             for key, case in cases.items()
         }
