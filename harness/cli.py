@@ -295,13 +295,17 @@ def _add_verify(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
-def _add_report(p: argparse.ArgumentParser) -> None:
+def _add_run_dir(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "run_dir",
         type=Path,
         metavar="RUN_DIR",
         help="a run folder with results/ (from harness run or compare)",
     )
+
+
+def _add_report(p: argparse.ArgumentParser) -> None:
+    _add_run_dir(p)
     p.add_argument(
         "--json",
         action="store_true",
@@ -311,15 +315,10 @@ def _add_report(p: argparse.ArgumentParser) -> None:
 
 
 def _add_export(p: argparse.ArgumentParser) -> None:
-    p.add_argument(
-        "run_dir",
-        type=Path,
-        metavar="RUN_DIR",
-        help="a run folder with results/ (from harness run or compare)",
-    )
+    _add_run_dir(p)
     p.add_argument(
         "--format",
-        choices=("xdmf", "vtu"),
+        # checked by results/export.py, which declares the formats (a usage error)
         default="vtu",
         help="vtu: one .vtu per time and a .pvd collection (default); xdmf: one .xdmf file",
     )

@@ -245,3 +245,10 @@ def test_a_folder_without_results_is_a_clear_error(tmp_path, capsys):
     assert "summary.json" in err and "not a finished run folder" in err
     assert "Traceback" not in err
     assert not (empty / "export").exists()
+
+
+def test_an_unknown_format_is_a_usage_error_naming_the_choices(tmp_path, capsys):
+    run = write_results(tmp_path / "run", {"concentration": (5, 20), "MP-PIC": (5, 20)})
+    assert main(["export", str(run), "--format", "vtk"]) == 2
+    assert "--format vtk: choose one of vtu, xdmf" in capsys.readouterr().err
+    assert not (run / "export").exists()
