@@ -326,7 +326,7 @@ def load_results(results: Path) -> Results:
                 "truncated file?); rerun the comparison"
             )
     res.fields = _read_fields(folder / "fields.npz", res.labels)
-    res.class_fields = _read_class_fields(folder / "class_fields.npz")
+    res.class_fields = _read_keyed_fields(folder / "class_fields.npz")
     missing = [lb for lb in finished if lb not in res.fields]
     if missing:
         raise HarnessError(
@@ -347,7 +347,9 @@ def _read_csv(path: Path, required: bool) -> pd.DataFrame:
         raise HarnessError(f"{path} cannot be read ({exc}); rerun the comparison") from None
 
 
-def _read_class_fields(path: Path) -> dict[str, dict[str, np.ndarray]]:
+def _read_keyed_fields(path: Path) -> dict[str, dict[str, np.ndarray]]:
+    """An npz of 2-D fields keyed "label@name" (a time or a proppant class), as
+    label -> name -> field; none when the file is absent."""
     found: dict[str, dict[str, np.ndarray]] = {}
     if not path.is_file():
         return found
@@ -355,7 +357,10 @@ def _read_class_fields(path: Path) -> dict[str, dict[str, np.ndarray]]:
         with np.load(path, allow_pickle=False) as npz:
             for key in npz.files:
                 label, _, name = key.rpartition("@")
-                found.setdefault(label, {})[name] = np.asarray(npz[key], dtype=float)
+                values = np.asarray(npz[key], dtype=float)
+                if values.ndim != 2:
+                    raise ValueError(f"{key} is not a 2-D field")
+                found.setdefault(label, {})[name] = values
     except (OSError, ValueError, EOFError, zipfile.BadZipFile) as exc:
         raise HarnessError(
             f"{path} is not a valid fields file ({exc}); rerun the comparison"
@@ -364,21 +369,7 @@ def _read_class_fields(path: Path) -> dict[str, dict[str, np.ndarray]]:
 
 
 def _read_fields(path: Path, labels: list[str]) -> dict[str, dict[str, np.ndarray]]:
-    found: dict[str, dict[str, np.ndarray]] = {}
-    if not path.is_file():
-        return found
-    try:
-        with np.load(path, allow_pickle=False) as npz:
-            for key in npz.files:
-                label, _, time = key.rpartition("@")
-                values = np.asarray(npz[key], dtype=float)
-                if values.ndim != 2:
-                    raise ValueError(f"{key} is not a 2-D field")
-                found.setdefault(label, {})[time] = values
-    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as exc:
-        raise HarnessError(
-            f"{path} is not a valid fields file ({exc}); rerun the comparison"
-        ) from None
+    found = _read_keyed_fields(path)
     # summary order, times in numeric order
     return {
         lb: dict(sorted(found[lb].items(), key=lambda kv: float(kv[0])))
