@@ -23,7 +23,7 @@ import numpy as np
 import pandas as pd
 
 from .case.case import Case
-from .case.methods import METHODS, by_label
+from .case.methods import METHODS
 from .errors import HarnessError
 from .results.store import Results, load_results, load_summary
 from .run.pipeline import RunOutcome
@@ -94,10 +94,6 @@ class Run:
         from .report.run_report import build_report
 
         return build_report(self.folder)
-
-    def method_key(self, method: str) -> str:
-        record = by_label(self.label(method))
-        return record.key if record is not None else self.label(method)
 
 
 def load(folder: str | Path) -> Run:
