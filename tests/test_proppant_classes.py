@@ -545,7 +545,7 @@ coarse = 0.0""",
         assert volumes["fine"] == pytest.approx(2 * 0.03125 * per_metre, rel=0.03), method
     for bad, words in (
         (text.replace("fine = 0.0\ncoarse = 1.0", "fine = 0.5\ncoarse = 1.0"), "sum to 1.5"),
-        (text.replace("fine = 0.0\ncoarse = 1.0", "coarse = 1.0"), "every class"),
+        (text.replace("fine = 0.0\ncoarse = 1.0", "coarse = 1.0"), "every proppant class"),
     ):
         with pytest.raises(HarnessError, match=words):
             load_case(_case_file(tmp_path, bad, "bad.toml")).validate(("concentration",))

@@ -198,13 +198,19 @@ def check_port_shares(classes: list[ProppantClass], ports: list[Any]) -> None:
             raise HarnessError(
                 f"port {port.name}: proppants needs proppant classes ([[proppants]])"
             )
-        if sorted(port.proppants) != names:
-            raise HarnessError(
-                f"port {port.name}: proppants must give the share of every class "
-                f"({', '.join(names)}); it gives {', '.join(port.proppants)}"
-            )
-        total = sum(port.proppants.values())
-        if abs(total - 1.0) > FRACTION_SUM_TOLERANCE:
-            raise HarnessError(
-                f"port {port.name}: the proppants' shares sum to {total:.12g}; they must sum to 1"
-            )
+        check_shares(f"port {port.name}", port.proppants, names)
+
+
+def check_shares(where: str, shares: dict[str, float], names: list[str]) -> None:
+    """A mix (a stage's or a port's [..proppants]): one share per class, summing to 1."""
+    if sorted(shares) != sorted(names):
+        raise HarnessError(
+            f"{where}: proppants must give the share of every proppant class "
+            f"({', '.join(names) or 'the case has none: [[proppants]]'}); it gives "
+            f"{', '.join(shares)}"
+        )
+    total = sum(shares.values())
+    if abs(total - 1.0) > FRACTION_SUM_TOLERANCE:
+        raise HarnessError(
+            f"{where}: the proppants' shares sum to {total:.12g}; they must sum to 1"
+        )

@@ -33,7 +33,7 @@ from typing import Any
 from ..errors import HarnessError
 from .parameters import Spec
 from .ports import PORT_FIELDS, Case, Port, port_concentration, port_flow
-from .proppants import CLASS_FIELDS, FRACTION_SUM_TOLERANCE
+from .proppants import CLASS_FIELDS, check_shares
 
 #: The numbers of a stage, each declared once.
 STAGE_FIELDS: dict[str, Spec] = {
@@ -174,17 +174,7 @@ def check_stages(case: Case) -> None:
                 )
         if stage.proppants:
             classes = [c.name for c in getattr(case, "proppants", [])]
-            if sorted(stage.proppants) != sorted(classes):
-                raise HarnessError(
-                    f"{where}: proppants must give the share of every proppant class "
-                    f"({', '.join(classes) or 'the case has none: [[proppants]]'}); it gives "
-                    f"{', '.join(stage.proppants)}"
-                )
-            total = sum(stage.proppants.values())
-            if abs(total - 1.0) > FRACTION_SUM_TOLERANCE:
-                raise HarnessError(
-                    f"{where}: the proppants' shares sum to {total:.12g}; they must sum to 1"
-                )
+            check_shares(where, stage.proppants, classes)
         if stage.concentration is not None and not stage.concentration < limit:
             raise HarnessError(
                 f"{where}: concentration = {stage.concentration!r} must be below closePacking "
