@@ -162,8 +162,9 @@ def write_results(cases: list[Measured], out_dir: Path, title: str) -> pd.DataFr
         else pd.DataFrame(columns=["label", "time"])
     )
     table.to_csv(results / "metrics.csv", index=False)
+    difference = difference_table(*finished) if len(finished) == 2 else pd.DataFrame()
     if len(finished) == 2:
-        difference_table(*finished).to_csv(results / "difference.csv", index=False)
+        difference.to_csv(results / "difference.csv", index=False)
     else:
         (results / "difference.csv").unlink(missing_ok=True)
     profiles = [_profile(c) for c in finished]
@@ -224,18 +225,15 @@ def write_results(cases: list[Measured], out_dir: Path, title: str) -> pd.DataFr
         "paper": paper.run_rows(params, {c.label: c.method.key for c in cases}, table),
         # what a script wants without parsing the CSVs
         "final": final_metrics(table, labels),
-        "final_difference": _final_difference(results / "difference.csv"),
+        "final_difference": _final_difference(difference),
         "written_times": {c.label: [float(t) for t in c.times] for c in finished},
     }
     (results / "summary.json").write_text(summary_json(summary))
     return table
 
 
-def _final_difference(path: Path) -> dict[str, Any] | None:
+def _final_difference(table: pd.DataFrame) -> dict[str, Any] | None:
     """The methods' difference at their last common time (None with one method)."""
-    if not path.is_file():
-        return None
-    table = pd.read_csv(path)
     if table.empty:
         return None
     last = table.sort_values("time").iloc[-1]
@@ -388,6 +386,6 @@ def load_summary(results: Path) -> dict[str, Any]:
         return summary
     summary["schema_version"] = SUMMARY_SCHEMA_VERSION
     summary["final"] = final_metrics(res.metrics, res.labels)
-    summary["final_difference"] = _final_difference(Path(results) / "difference.csv")
+    summary["final_difference"] = _final_difference(res.difference)
     summary["written_times"] = {lb: [float(t) for t in times] for lb, times in res.fields.items()}
     return summary
