@@ -245,3 +245,117 @@ def test_slot_strips_follow_a_weight_field(tmp_path, toolchain):
         out = toolchain.run(args, cwd=case_dir)
         assert out.returncode == 0, out.stdout[-2000:]
     assert re.findall(r"Number of cells = (\d+)", out.stdout) == ["825", "1675"]
+
+
+def _packed_columns(tmp_path, n_ranks):
+    """A closed 20 x 2 box at C 0.5 whose even columns are made to hold 0.8 and odd ones
+    0.2 (60 % of an odd column's parcels moved one column left in the written positions),
+    run one step; returns the case folder. On two ranks of one-column strips every side
+    neighbour of a packed column is across a processor patch."""
+    case = paper_case(100)
+    case.closed = True
+    for name, value in (
+        ("cellsX", 20),
+        ("cellsY", 2),
+        ("initialConcentration", 0.5),
+        ("inletConcentration", 0.0),
+        ("deltaT", 0.001),
+        ("endTime", 0.001),
+        ("writeInterval", 0.001),
+        ("numberOfSubdomains", n_ranks),
+    ):
+        case.set(name, value)
+    case_dir = render_case(case, "mppic", tmp_path / f"np{n_ranks}")
+    positions = case_dir / "constant" / "kinematicCloudPositions0"
+    text = positions.read_text()
+    dx = case.parameters["length"] / 20
+    rng = np.random.default_rng(7)
+
+    def shift(match):
+        x, y, z = (float(v) for v in match.groups())
+        if int(x // dx) % 2 == 1 and rng.uniform() < 0.6:
+            x -= dx
+        return f"({x!r} {y!r} {z!r})"
+
+    positions.write_text(re.sub(r"^\(([-0-9.e+]+) ([-0-9.e+]+) ([-0-9.e+]+)\)$", shift, text,
+                                flags=re.M))
+    result = run_case(case_dir, watchdog=60)
+    assert result.ok, result.message + "\n".join(result.log_tail)
+    return case_dir
+
+
+def _projection_lines(case_dir):
+    log = (case_dir / "log.fracturePICFoam").read_text()
+    return [
+        (int(m[1]), float(m[3]), float(m[4]))
+        for m in re.finditer(
+            r"Packing projection: (\d+) parcels moved in (\d+) sweeps, largest particle "
+            r"fraction ([0-9.e+-]+) -> ([0-9.e+-]+)",
+            log,
+        )
+    ]
+
+
+def test_packing_projection_crosses_processor_patches(tmp_path, toolchain):
+    """Packed columns whose only room is across a processor face: on two ranks the
+    projection hands their excess across, as the serial run hands it to its side
+    neighbours, so no cell stays past close packing + tolerance and no parcel is lost or
+    duplicated (before, the moves skipped processor faces and cells stayed at 0.8)."""
+    limit = 0.6 + 0.02  # closePacking + packingProjectionTolerance (the defaults)
+    runs = {n: _packed_columns(tmp_path, n) for n in (1, 2)}
+    lines = {n: _projection_lines(d) for n, d in runs.items()}
+    for n in (1, 2):
+        assert lines[n], f"no projection on {n} rank(s)"
+        moved, before, after = lines[n][0]
+        assert before > 0.75, (n, before)
+        assert after <= limit + 1e-9, (n, after)
+    # about the same number of parcels moved either way (a packed column's excess)
+    assert abs(lines[2][0][0] - lines[1][0][0]) <= 0.15 * lines[1][0][0], lines
+    balances = {n: read_balance(d) for n, d in runs.items()}
+    for column in ("nParcels", "massInSlot"):
+        assert balances[2][column].iloc[-1] == pytest.approx(
+            balances[1][column].iloc[-1], rel=1e-12
+        ), column
+
+
+def test_redistribute_par_resplits_strips_by_a_weight_field(tmp_path, toolchain):
+    """slotStrips is parallel-aware: a case decomposed into two equal strips (1250 cells
+    each) and then given a weightField of 3 in the left half and 1 in the right is
+    re-split by `redistributePar -parallel` as decomposePar would split it (825 / 1675),
+    and the redistributed fields still hold every cell once."""
+    case = paper_case(1000)
+    case.set("numberOfSubdomains", 2)
+    case_dir = render_case(case, "concentration", tmp_path / "redistribute")
+    for args in (["blockMesh"], ["sh", "-c", "rm -rf 0 && cp -r 0.orig 0"]):
+        assert toolchain.run(args, cwd=case_dir).returncode == 0
+    weights = " ".join("3" if ix < 50 else "1" for _ in range(25) for ix in range(100))
+    (case_dir / "0" / "w").write_text(
+        "FoamFile { version 2.0; format ascii; class volScalarField; object w; }\n"
+        "dimensions [0 0 0 0 0 0 0];\n"
+        f"internalField nonuniform List<scalar> 2500({weights});\n"
+        'boundaryField { ".*" { type zeroGradient; } frontAndBack { type empty; } }\n'
+    )
+    out = toolchain.run(["decomposePar", "-force"], cwd=case_dir)
+    assert re.findall(r"Number of cells = (\d+)", out.stdout) == ["1250", "1250"]
+    with open(case_dir / "system" / "decomposeParDict", "a") as fh:
+        fh.write("weightField w;\n")
+    out = toolchain.run(
+        ["mpirun", "-np", "2", "redistributePar", "-parallel", "-overwrite"], cwd=case_dir
+    )
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-2000:]
+    assert "which does\nnot synchronise" not in out.stdout  # parallel-aware: no warning
+    from foamlib import FoamFieldFile
+
+    cells, weight = [], []
+    for rank in (0, 1):
+        processor = case_dir / f"processor{rank}"
+        owner = (processor / "constant" / "polyMesh" / "owner").read_text()
+        n = int(re.search(r"nCells:\s*(\d+)", owner)[1])
+        field = np.asarray(FoamFieldFile(processor / "0" / "w").internal_field, dtype=float)
+        cells.append(n)
+        weight.append(float(field.sum()) if field.ndim else float(field) * n)
+    assert cells == [825, 1675]
+    # equal weights either side to one column (25 cells of weight 3), and the slot's total
+    # weight unchanged (each cell once)
+    assert sum(weight) == pytest.approx(3 * 1250 + 1250)
+    assert abs(weight[0] - weight[1]) <= 75

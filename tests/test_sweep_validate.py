@@ -135,6 +135,8 @@ def test_validate_exits_non_zero_when_a_check_misses(tmp_path, monkeypatch, caps
     monkeypatch.setattr(validate, "grid_study", lambda *a, **k: [])
     monkeypatch.setattr(validate, "paper_rows", lambda *a, **k: [])
     monkeypatch.setattr(validate, "laboratory_rows", lambda *a, **k: [])
+    monkeypatch.setattr(validate, "mppic_grid_rows", lambda *a, **k: [])
+    monkeypatch.setattr(validate, "time_step_rows", lambda *a, **k: [])
     assert main(["validate", "--quick", "--quiet", "--out", str(tmp_path / "v")]) == 1
     out = capsys.readouterr().out
     assert "FAIL settling (mppic)" in out and "FAILED" in out

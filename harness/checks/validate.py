@@ -126,7 +126,10 @@ def check_list(mode: str) -> list[tuple[str, str, dict[str, Any]]]:
     ]
     if not quick:
         checks.append(("gravity-current", c, {}))
-    checks.append(("advection", c, {"scheme": "WENO5"}))
+    # quick: the three coarser grids (fifth order holds from 16 to 64 cells, as
+    # tests/test_weno.py asserts); the 128-cell grid is four fifths of the check's cost
+    advection = {"scheme": "WENO5", "cells": (16, 32, 64)} if quick else {"scheme": "WENO5"}
+    checks.append(("advection", c, advection))
     return checks
 
 
@@ -411,7 +414,7 @@ def time_step_rows(mode: str, out_dir: Path, quiet: bool, watchdog: float) -> li
 LAB_CASE = "chun2020-slot"
 LAB_RUN: dict[str, dict[str, Any]] = {
     "full": {},
-    "quick": {"cells": (60, 15), "end_time": 10.0, "write_interval": 2.5},
+    "quick": {"cells": (60, 15), "end_time": 5.0, "write_interval": 1.25},
 }
 #: The injected proppant of each port against its schedule's (MP-PIC: within half a
 #: parcel, which is far below this at the case's parcel counts).

@@ -42,6 +42,10 @@ Description
     escapedMass cloud function's patches, their balance) is written every
     step to postProcessing/proppantBalance/0/proppantBalance.dat.
 
+    With `profiling { active true; }` in controlDict, <time>/uniform/profiling
+    (processorN/<time>/uniform/profiling on rank N) gives the time of the
+    stages cloud, projection, particleFraction, fluid and balance.
+
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
@@ -83,9 +87,18 @@ int main(int argc, char *argv[])
 
         // The parcels move in the fluid of the last step ...
         Info<< "Evolving " << kinematicCloud.name() << endl;
-        kinematicCloud.evolve();
-        projection.apply(kinematicCloud);
-        particleFraction.update();
+        {
+            addProfiling(cloud, "fracturePIC::cloud");
+            kinematicCloud.evolve();
+        }
+        {
+            addProfiling(projecting, "fracturePIC::projection");
+            projection.apply(kinematicCloud);
+        }
+        {
+            addProfiling(averaging, "fracturePIC::particleFraction");
+            particleFraction.update();
+        }
 
         // ... then the fluid (and, next step, the particle stress and the
         // packing barrier) sees where they went
@@ -94,17 +107,22 @@ int main(int argc, char *argv[])
             particleFraction(), particleFraction.thetaMax()
         );
         fluid.setParcelSource(kinematicCloud.SU(fluid.U()));
-        while (pimple.loop())
         {
-            fluid.predictMomentum();
-            while (pimple.correct())
+            addProfiling(fluidStep, "fracturePIC::fluid");
+            while (pimple.loop())
             {
-                fluid.correctPressure();
+                fluid.predictMomentum();
+                while (pimple.correct())
+                {
+                    fluid.correctPressure();
+                }
             }
+            fluid.correctVelocity();
         }
-        fluid.correctVelocity();
-
-        #include "writeBalance.H"
+        {
+            addProfiling(balance, "fracturePIC::balance");
+            #include "writeBalance.H"
+        }
 
         runTime.write();
 

@@ -7,6 +7,8 @@
 #include "addToRunTimeSelectionTable.H"
 #include "SortableList.H"
 #include "DynamicList.H"
+#include "ListListOps.H"
+#include "SubList.H"
 
 namespace Foam
 {
@@ -61,19 +63,64 @@ Foam::labelList Foam::slotStrips::decompose
     const scalarField& pointWeights
 ) const
 {
-    const label nPoints = points.size();
+    if (!Pstream::parRun())
+    {
+        return stripRanks(points.component(vector::X), pointWeights);
+    }
+
+    // In parallel (redistributePar) each rank holds some of the cells: every
+    // rank gathers all of them, splits the whole slot as decomposePar would,
+    // and keeps its own cells' ranks.
+    const bool weighted = returnReduce
+    (
+        pointWeights.size() == points.size() && points.size() > 0,
+        orOp<bool>()
+    );
+    List<scalarField> xs(Pstream::nProcs());
+    List<scalarField> ws(Pstream::nProcs());
+    xs[Pstream::myProcNo()] = points.component(vector::X);
+    ws[Pstream::myProcNo()] =
+        weighted ? pointWeights : scalarField(points.size(), 1.0);
+    Pstream::gatherList(xs);
+    Pstream::scatterList(xs);
+    Pstream::gatherList(ws);
+    Pstream::scatterList(ws);
+
+    const labelList all
+    (
+        stripRanks
+        (
+            ListListOps::combine<scalarField>(xs, accessOp<scalarField>()),
+            ListListOps::combine<scalarField>(ws, accessOp<scalarField>())
+        )
+    );
+    label offset = 0;
+    for (label proci = 0; proci < Pstream::myProcNo(); ++proci)
+    {
+        offset += xs[proci].size();
+    }
+    return labelList(SubList<label>(all, points.size(), offset));
+}
+
+
+Foam::labelList Foam::slotStrips::stripRanks
+(
+    const scalarField& x,
+    const scalarField& pointWeights
+) const
+{
+    const label nPoints = x.size();
     const bool weighted = pointWeights.size() == nPoints && nPoints > 0;
 
     // The points in order of x; a column (points with the same x, to a
     // millionth of the span) never straddles two strips.
-    scalarField x(points.component(vector::X));
     SortableList<scalar> sorted(x);
     const labelList& order = sorted.indices();
     const scalar span = nPoints ? sorted.last() - sorted.first() : 0;
     const scalar sameColumn = 1e-6*max(span, VSMALL);
 
     scalar total = 0;
-    forAll(points, i)
+    forAll(x, i)
     {
         total += weighted ? pointWeights[i] : 1;
     }

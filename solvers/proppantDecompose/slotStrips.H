@@ -28,6 +28,9 @@ Usage (system/decomposeParDict; the library is in controlDict's libs)
     {
         stripsPerRank   4;
     }
+    It is parallel-aware: redistributePar -parallel, with a weightField in
+    decomposeParDict (e.g. the parcels' load), re-splits a decomposed case
+    into strips of equal weight.
 
 SourceFiles
     slotStrips.C
@@ -49,6 +52,13 @@ class slotStrips
     //- Strips each rank gets (interleaved)
     label stripsPerRank_;
 
+    //- The rank of each of all the slot's cells, from their x and weights
+    labelList stripRanks
+    (
+        const scalarField& x,
+        const scalarField& pointWeights
+    ) const;
+
 public:
 
     TypeName("slotStrips");
@@ -59,11 +69,11 @@ public:
 
     virtual ~slotStrips() = default;
 
-    //- The strips need every cell's x at once: decomposePar, not in
-    //  parallel
+    //- In parallel (redistributePar) every rank sees all cells' x and
+    //  weights, so the strips are the whole slot's
     virtual bool parallelAware() const
     {
-        return false;
+        return true;
     }
 
     //- The rank of every point (cell centre) from its x and weight

@@ -6,6 +6,9 @@
 #include "packingProjection.H"
 #include "slotAperture.H"
 #include "PstreamReduceOps.H"
+#include "PstreamBuffers.H"
+#include "processorPolyPatch.H"
+#include "syncTools.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -46,15 +49,32 @@ Foam::packingProjection<CloudType>::packingProjection
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<class CloudType>
+Foam::packingProjection<CloudType>::outbox::outbox(const polyMesh& mesh)
+:
+    parcels(mesh.globalData()[Pstream::myProcNo()].size()),
+    patches(parcels.size()),
+    distances(parcels.size()),
+    slotOfProc(Pstream::nProcs(), -1)
+{
+    forAll(mesh.globalData()[Pstream::myProcNo()], i)
+    {
+        slotOfProc[mesh.globalData()[Pstream::myProcNo()][i]] = i;
+    }
+}
+
+
+template<class CloudType>
 Foam::label Foam::packingProjection<CloudType>::receivingFace
 (
     const fvMesh& mesh,
     const label celli,
-    const scalarField& volP
+    const scalarField& volP,
+    const scalarField& nbrTheta
 ) const
 {
     const labelUList& own = mesh.owner();
     const labelUList& nei = mesh.neighbour();
+    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
     const scalarField& V = slotAperture::New(mesh).gapVolume();
 
     // The score ranks the faces: with room up 11, sides 10, down 9 (ties:
@@ -63,17 +83,25 @@ Foam::label Foam::packingProjection<CloudType>::receivingFace
     scalar bestScore = -GREAT;
     for (const label facei : mesh.cells()[celli])
     {
-        if (!mesh.isInternalFace(facei))
+        scalar theta;
+        if (mesh.isInternalFace(facei))
+        {
+            const label nb = own[facei] == celli ? nei[facei] : own[facei];
+            theta = volP[nb]/V[nb];
+        }
+        else if (isA<processorPolyPatch>(pbm[pbm.whichPatch(facei)]))
+        {
+            theta = nbrTheta[facei - mesh.nInternalFaces()];
+        }
+        else
         {
             continue;
         }
-        const bool outward = own[facei] == celli;
-        const label nb = outward ? nei[facei] : own[facei];
         const vector n
         (
-            (outward ? 1 : -1)*mesh.Sf()[facei]/mesh.magSf()[facei]
+            (own[facei] == celli ? 1 : -1)*normalised(mesh.faceAreas()[facei])
         );
-        const scalar room = alphaPacked_ - volP[nb]/V[nb];
+        const scalar room = alphaPacked_ - theta;
         const scalar score = (room > 0 ? 10 : 0) + (n & up_) + 1e-3*room;
         if (score > bestScore)
         {
@@ -88,17 +116,21 @@ Foam::label Foam::packingProjection<CloudType>::receivingFace
 template<class CloudType>
 void Foam::packingProjection<CloudType>::handOver
 (
-    const fvMesh& mesh,
+    CloudType& cloud,
     const label celli,
     const label facei,
     List<DynamicList<parcelType*>>& cellParcels,
-    scalarField& volP
+    scalarField& volP,
+    scalarField& nbrTheta,
+    const scalarField& nbrV,
+    outbox& out
 ) const
 {
+    const fvMesh& mesh = cloud.mesh();
     const bool outward = mesh.owner()[facei] == celli;
-    const label nb = outward ? mesh.neighbour()[facei] : mesh.owner()[facei];
-    const vector n((outward ? 1 : -1)*mesh.Sf()[facei]/mesh.magSf()[facei]);
-    const point& faceCentre = mesh.Cf()[facei];
+    // (the polyMesh's face geometry: fvMesh's Sf and Cf hold internal faces only)
+    const vector n((outward ? 1 : -1)*normalised(mesh.faceAreas()[facei]));
+    const point& faceCentre = mesh.faceCentres()[facei];
 
     // The parcel nearest the face
     DynamicList<parcelType*>& donated = cellParcels[celli];
@@ -114,23 +146,127 @@ void Foam::packingProjection<CloudType>::handOver
         }
     }
     parcelType& p = *donated[pick];
-
-    // Across the face, as far into the neighbour as it was from the face (at
-    // least 5 %, at most half of the neighbour's depth), and without the
-    // velocity back into the packed cell
-    const scalar depth = 2*((mesh.C()[nb] - faceCentre) & n);
-    const scalar before = max(nearest, 0);
-    const scalar after = min(max(before, 0.05*depth), 0.5*depth);
-    p.track((before + after)*n, 0);
-    p.U() -= min(p.U() & n, 0)*n;
-
-    // The parcel now belongs to the cell it reached (normally nb)
     const scalar parcelVolume = p.nParticle()*p.volume();
     donated[pick] = donated.last();
     donated.remove();
     volP[celli] -= parcelVolume;
+
+    // Across the face, as far into the neighbour as it was from the face (at
+    // least 5 %, at most half of the neighbour's depth: across a processor
+    // face the depth is taken as this cell's), and without the velocity back
+    // into the packed cell
+    const label beyond =
+        !mesh.isInternalFace(facei) ? celli
+      : outward ? mesh.neighbour()[facei] : mesh.owner()[facei];
+    const scalar depth = 2*mag((mesh.C()[beyond] - faceCentre) & n);
+    const scalar before = max(nearest, 0);
+    const scalar after = min(max(before, 0.05*depth), 0.5*depth);
+    p.U() -= min(p.U() & n, 0)*n;
+    if (mesh.isInternalFace(facei))
+    {
+        p.track((before + after)*n, 0);
+    }
+    else
+    {
+        // Onto the processor face (a little past it, so that the tracking
+        // surely ends there), then into the outbox
+        p.track((before + 0.01*depth)*n, 0);
+        const label patchi = p.onBoundaryFace() ? p.patch() : -1;
+        if
+        (
+            patchi >= 0
+         && isA<processorPolyPatch>(mesh.boundaryMesh()[patchi])
+        )
+        {
+            const label to = out.slotOfProc
+            [
+                refCast<const processorPolyPatch>
+                (
+                    mesh.boundaryMesh()[patchi]
+                ).neighbProcNo()
+            ];
+            const label bFacei = p.face() - mesh.nInternalFaces();
+            nbrTheta[bFacei] += parcelVolume/nbrV[bFacei];
+            out.patches[to].append
+            (
+                mesh.globalData().processorPatchNeighbours()[patchi]
+            );
+            out.distances[to].append(after);
+            p.prepareForParallelTransfer();
+            out.parcels[to].append
+            (
+                static_cast<IDLList<parcelType>&>(cloud).remove(&p)
+            );
+            return;
+        }
+    }
+
+    // The parcel now belongs to the cell it reached (normally the neighbour)
     cellParcels[p.cell()].append(&p);
     volP[p.cell()] += parcelVolume;
+}
+
+
+template<class CloudType>
+Foam::label Foam::packingProjection<CloudType>::exchange
+(
+    CloudType& cloud,
+    outbox& out,
+    List<DynamicList<parcelType*>>& cellParcels,
+    scalarField& volP
+) const
+{
+    const fvMesh& mesh = cloud.mesh();
+    const labelList& neighbours = mesh.globalData()[Pstream::myProcNo()];
+    const labelList& procPatches = mesh.globalData().processorPatches();
+
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    forAll(neighbours, i)
+    {
+        if (out.parcels[i].size())
+        {
+            UOPstream os(neighbours[i], buffers);
+            os << out.patches[i] << out.distances[i] << out.parcels[i];
+        }
+        out.parcels[i].clear();
+        out.patches[i].clear();
+        out.distances[i].clear();
+    }
+    labelList bytes(Pstream::nProcs());
+    buffers.finishedSends(bytes);
+
+    label nReceived = 0;
+    particle::trackingData td(cloud);
+    for (const label proci : neighbours)
+    {
+        if (!bytes[proci])
+        {
+            continue;
+        }
+        UIPstream is(proci, buffers);
+        const labelList patches(is);
+        const scalarList distances(is);
+        IDLList<parcelType> arrived(is, typename parcelType::iNew(mesh));
+
+        label k = 0;
+        while (arrived.size())
+        {
+            parcelType* pPtr = arrived.removeHead();
+            parcelType& p = *pPtr;
+            const label patchi = procPatches[patches[k]];
+            const scalar distance = distances[k++];
+            p.correctAfterParallelTransfer(patchi, td);
+
+            // Into the cell behind the face
+            const label facei = p.face();
+            p.track(-distance*normalised(mesh.faceAreas()[facei]), 0);
+            cloud.addParticle(pPtr);
+            cellParcels[p.cell()].append(pPtr);
+            volP[p.cell()] += p.nParticle()*p.volume();
+            ++nReceived;
+        }
+    }
+    return nReceived;
 }
 
 
@@ -163,18 +299,31 @@ Foam::label Foam::packingProjection<CloudType>::apply(CloudType& cloud) const
     // test on thetaBefore instead missed a cell at the limit to round-off,
     // and the sweep then read an empty list: a segfault with parcelsPerCell
     // 20).
-    List<DynamicList<parcelType*>> cellParcels;
+    // Every rank lists them when any rank has a donor: parcels may arrive.
+    bool anyDonor = false;
     forAll(volP, celli)
     {
         if (isDonor(celli))
         {
-            cellParcels.setSize(mesh.nCells());
-            for (parcelType& p : cloud)
-            {
-                cellParcels[p.cell()].append(&p);
-            }
+            anyDonor = true;
             break;
         }
+    }
+    if (!returnReduce(anyDonor, orOp<bool>()))
+    {
+        return 0;
+    }
+    List<DynamicList<parcelType*>> cellParcels(mesh.nCells());
+    for (parcelType& p : cloud)
+    {
+        cellParcels[p.cell()].append(&p);
+    }
+    outbox out(mesh);
+    scalarField nbrTheta(mesh.nBoundaryFaces(), Zero);
+    scalarField nbrV(mesh.nBoundaryFaces(), Zero);
+    if (Pstream::parRun())
+    {
+        syncTools::swapBoundaryCellList(mesh, V, nbrV);
     }
 
     label nMoved = 0;
@@ -193,6 +342,11 @@ Foam::label Foam::packingProjection<CloudType>::apply(CloudType& cloud) const
         {
             break;
         }
+        if (Pstream::parRun())
+        {
+            scalarField theta(volP/V);
+            syncTools::swapBoundaryCellList(mesh, theta, nbrTheta);
+        }
 
         // Each donor gives until it is at alphaPacked (or has no parcel or
         // no internal face left)
@@ -204,14 +358,22 @@ Foam::label Foam::packingProjection<CloudType>::apply(CloudType& cloud) const
              && cellParcels[celli].size()
             )
             {
-                const label facei = receivingFace(mesh, celli, volP);
+                const label facei =
+                    receivingFace(mesh, celli, volP, nbrTheta);
                 if (facei < 0)
                 {
                     break;
                 }
-                handOver(mesh, celli, facei, cellParcels, volP);
+                handOver
+                (
+                    cloud, celli, facei, cellParcels, volP, nbrTheta, nbrV, out
+                );
                 ++nMoved;
             }
+        }
+        if (Pstream::parRun())
+        {
+            exchange(cloud, out, cellParcels, volP);
         }
     }
 

@@ -28,10 +28,16 @@ Description
 
     Parcels are moved, never changed: the mass is kept exactly. A moved
     parcel keeps its velocity except for any component back into the cell
-    it left (an inelastic contact with the packed cell). Moves stay on this
-    processor (faces to a processor patch are not used). The fraction is
+    it left (an inelastic contact with the packed cell). The fraction is
     the cloud's own cell fraction sum(nParticle V_p)/V_cell, the one the
     balance file reports.
+
+    In parallel a processor face is a face like any other: the room across
+    it is the neighbour rank's cell fraction at the start of the sweep (less
+    what this rank sent it since), and a parcel handed across it travels
+    to that rank at the end of the sweep through the cloud's own transfer
+    protocol, then goes as far into its new cell as it was from the face.
+    Cyclic faces are not used.
 
 Usage (kinematicCloudProperties; the values come from caseParameters)
     packingProjection
@@ -54,6 +60,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "DynamicList.H"
 #include "Switch.H"
+#include "IDLList.H"
 
 namespace Foam
 {
@@ -71,25 +78,55 @@ class packingProjection
     //- Unit vector against gravity
     vector up_;
 
+    //- Parcels on their way to the neighbour ranks in this sweep (indexed as
+    //  the mesh's neighbour processors): the parcels, the receiving patch
+    //  (as the neighbour numbers its processor patches) and the distance
+    //  each goes into its new cell
+    struct outbox
+    {
+        List<IDLList<parcelType>> parcels;
+        List<DynamicList<label>> patches;
+        List<DynamicList<scalar>> distances;
+        labelList slotOfProc;
+
+        explicit outbox(const polyMesh& mesh);
+    };
+
 
     // Private Member Functions
 
         //- The face of celli to hand a parcel across (-1: none), by the
-        //  order of preference above; volP the particle volume per cell
+        //  order of preference above; volP the particle volume per cell,
+        //  nbrTheta the particle fraction across each processor face
         label receivingFace
         (
             const fvMesh& mesh,
             const label celli,
-            const scalarField& volP
+            const scalarField& volP,
+            const scalarField& nbrTheta
         ) const;
 
-        //- Move the parcel of parcels nearest to facei across it; the
-        //  bookkeeping of the parcel lists and cell volumes follows it
+        //- Move the parcel of celli nearest to facei across it; the
+        //  bookkeeping of the parcel lists and cell volumes follows it (a
+        //  parcel on a processor face goes into the outbox)
         void handOver
         (
-            const fvMesh& mesh,
+            CloudType& cloud,
             const label celli,
             const label facei,
+            List<DynamicList<parcelType*>>& cellParcels,
+            scalarField& volP,
+            scalarField& nbrTheta,
+            const scalarField& nbrV,
+            outbox& out
+        ) const;
+
+        //- Send the outbox to the neighbour ranks and take in what they
+        //  sent (collective); returns the parcels received
+        label exchange
+        (
+            CloudType& cloud,
+            outbox& out,
             List<DynamicList<parcelType*>>& cellParcels,
             scalarField& volP
         ) const;
