@@ -277,8 +277,9 @@ def _packed_columns(tmp_path, n_ranks):
             x -= dx
         return f"({x!r} {y!r} {z!r})"
 
-    positions.write_text(re.sub(r"^\(([-0-9.e+]+) ([-0-9.e+]+) ([-0-9.e+]+)\)$", shift, text,
-                                flags=re.M))
+    positions.write_text(
+        re.sub(r"^\(([-0-9.e+]+) ([-0-9.e+]+) ([-0-9.e+]+)\)$", shift, text, flags=re.M)
+    )
     result = run_case(case_dir, watchdog=60)
     assert result.ok, result.message + "\n".join(result.log_tail)
     return case_dir
@@ -306,7 +307,7 @@ def test_packing_projection_crosses_processor_patches(tmp_path, toolchain):
     lines = {n: _projection_lines(d) for n, d in runs.items()}
     for n in (1, 2):
         assert lines[n], f"no projection on {n} rank(s)"
-        moved, before, after = lines[n][0]
+        _, before, after = lines[n][0]
         assert before > 0.75, (n, before)
         assert after <= limit + 1e-9, (n, after)
     # about the same number of parcels moved either way (a packed column's excess)
