@@ -414,7 +414,9 @@ def time_step_rows(mode: str, out_dir: Path, quiet: bool, watchdog: float) -> li
 LAB_CASE = "chun2020-slot"
 LAB_RUN: dict[str, dict[str, Any]] = {
     "full": {},
-    "quick": {"cells": (60, 15), "end_time": 5.0, "write_interval": 1.25},
+    # quick: to the experiment's first measured time (10 s) with half the parcels (2.5, 5
+    # and 10 parcels per cell agree within 3 % on this slot)
+    "quick": {"cells": (60, 15), "end_time": 10.0, "write_interval": 2.5, "parcelsPerCell": 2.5},
 }
 #: The injected proppant of each port against its schedule's (MP-PIC: within half a
 #: parcel, which is far below this at the case's parcel counts).
@@ -438,6 +440,7 @@ def laboratory_rows(mode: str, out_dir: Path, quiet: bool, watchdog: float) -> l
         case.set("cellsY", setup["cells"][1])
         case.set("endTime", setup["end_time"])
         case.set("writeInterval", setup["write_interval"])
+        case.set("parcelsPerCell", setup["parcelsPerCell"])
     outcome = pipeline.run_batch({"laboratory": case}, out_dir, quiet, watchdog)["laboratory"]
     rows: list[Row] = []
     end = case.value("endTime")
