@@ -192,6 +192,26 @@ def test_a_dead_rank_fails_the_run_and_leaves_no_rank_behind(tmp_path, toolchain
     assert _ranks_of(case_dir) == []
 
 
+def _closed_box(folder, cells, concentration, steps, dt, n_ranks):
+    """The paper slot closed (no inlet, no outlet) on cells = (nx, ny), initial suspension
+    `concentration` and no injection, `steps` steps of dt on n_ranks ranks: rendered, not
+    run."""
+    case = paper_case(100)
+    case.closed = True
+    for name, value in (
+        ("cellsX", cells[0]),
+        ("cellsY", cells[1]),
+        ("initialConcentration", concentration),
+        ("inletConcentration", 0.0),
+        ("deltaT", dt),
+        ("endTime", steps * dt),
+        ("writeInterval", steps * dt),
+        ("numberOfSubdomains", n_ranks),
+    ):
+        case.set(name, value)
+    return case, render_case(case, "mppic", folder)
+
+
 def test_mppic_averaging_crosses_processor_patches(tmp_path, toolchain):
     """The same initial parcels (written positions, no injection) on one rank and on two
     ranks of one-column strips (every cell beside a processor patch): the particle fraction
@@ -202,20 +222,7 @@ def test_mppic_averaging_crosses_processor_patches(tmp_path, toolchain):
 
     fields = {}
     for n in (1, 2):
-        case = paper_case(100)
-        case.closed = True
-        for name, value in (
-            ("cellsX", 20),
-            ("cellsY", 10),
-            ("initialConcentration", 0.3),
-            ("inletConcentration", 0.0),
-            ("deltaT", 0.002),
-            ("endTime", 0.004),
-            ("writeInterval", 0.004),
-            ("numberOfSubdomains", n),
-        ):
-            case.set(name, value)
-        case_dir = render_case(case, "mppic", tmp_path / f"np{n}")
+        _, case_dir = _closed_box(tmp_path / f"np{n}", (20, 10), 0.3, 2, 0.002, n)
         result = run_case(case_dir, watchdog=60)
         assert result.ok, result.message + "\n".join(result.log_tail)
         fields[n] = np.asarray(FoamFieldFile(case_dir / "0.004" / "alphaP").internal_field)
@@ -252,20 +259,7 @@ def _packed_columns(tmp_path, n_ranks):
     0.2 (60 % of an odd column's parcels moved one column left in the written positions),
     run one step; returns the case folder. On two ranks of one-column strips every side
     neighbour of a packed column is across a processor patch."""
-    case = paper_case(100)
-    case.closed = True
-    for name, value in (
-        ("cellsX", 20),
-        ("cellsY", 2),
-        ("initialConcentration", 0.5),
-        ("inletConcentration", 0.0),
-        ("deltaT", 0.001),
-        ("endTime", 0.001),
-        ("writeInterval", 0.001),
-        ("numberOfSubdomains", n_ranks),
-    ):
-        case.set(name, value)
-    case_dir = render_case(case, "mppic", tmp_path / f"np{n_ranks}")
+    case, case_dir = _closed_box(tmp_path / f"np{n_ranks}", (20, 2), 0.5, 1, 0.001, n_ranks)
     positions = case_dir / "constant" / "kinematicCloudPositions0"
     text = positions.read_text()
     dx = case.parameters["length"] / 20
