@@ -3,7 +3,7 @@
 the same mesh, same time step and number of steps, measured in one run (not a timed test).
 
     .venv/bin/python benchmarks/concentration_cost.py [--re 1000] [--cells 100 25] [--end-time 4]
-        [--repeat 3]
+        [--repeat 3] [--scheme WENO5] [--set NAME=VALUE ...]
 
 The stock case transports T with the inlet slurry velocity (Gauss vanLeer, PBiCGStab,
 tolerance 1e-12): scalarTransportFoam's whole work per step is one implicit scalar solve.
@@ -26,7 +26,7 @@ from pathlib import Path
 
 from foamlib import FoamFile
 
-from harness.case.case import paper_case
+from harness.case.case import paper_case, parse_assignment
 from harness.case.render import render_case
 from harness.run.runner import run_case
 from harness.toolchain import Toolchain
@@ -202,6 +202,13 @@ def main() -> None:
         default="vanLeer",
         help="our div(phiS,C) scheme (default vanLeer, as the stock case)",
     )
+    ap.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="any other case parameter of ours (repeatable), e.g. maxCourant=1",
+    )
     args = ap.parse_args()
 
     toolchain = Toolchain.locate()
@@ -212,6 +219,8 @@ def main() -> None:
     case.set("writeInterval", args.end_time)
     case.set("convectionScheme", args.scheme)
     case.set("timeIntegration", "RK3" if args.scheme == "WENO5" else "Euler")
+    for item in args.set:
+        case.set(*parse_assignment(item))
     with tempfile.TemporaryDirectory(prefix="bench-") as tmp:
         ours = render_case(case, "concentration", Path(tmp) / "concentration", toolchain)
         result = run_case(ours, toolchain=toolchain)  # mesh and initial fields via Allrun
@@ -235,6 +244,7 @@ def main() -> None:
         "reynolds": args.re,
         "steps": steps,
         "scheme": args.scheme,
+        "settings": args.set,
         "time_integration": case.parameters["timeIntegration"],
         "concentrationTransportFoam_s_per_step": ours_cost,
         "scalarTransportFoam_s_per_step": stock_cost,

@@ -279,8 +279,12 @@ def _packed_columns(tmp_path, n_ranks):
     return case_dir
 
 
+def _log(case_dir):
+    return (case_dir / "log.fracturePICFoam").read_text()
+
+
 def _projection_lines(case_dir):
-    log = (case_dir / "log.fracturePICFoam").read_text()
+    log = _log(case_dir)
     return [
         (int(m[1]), float(m[3]), float(m[4]))
         for m in re.finditer(
@@ -304,8 +308,12 @@ def test_packing_projection_crosses_processor_patches(tmp_path, toolchain):
         _, before, after = lines[n][0]
         assert before > 0.75, (n, before)
         assert after <= limit + 1e-9, (n, after)
-    # about the same number of parcels moved either way (a packed column's excess)
+    # about the same number of parcels moved either way (a packed column's excess), on two
+    # ranks all of them across the cut
     assert abs(lines[2][0][0] - lines[1][0][0]) <= 0.15 * lines[1][0][0], lines
+    crossed = re.search(r"\((\d+) of them across processor faces\)", _log(runs[2]))
+    assert crossed and int(crossed[1]) == lines[2][0][0], crossed
+    assert "across processor faces" not in _log(runs[1])
     balances = {n: read_balance(d) for n, d in runs.items()}
     for column in ("nParcels", "massInSlot"):
         assert balances[2][column].iloc[-1] == pytest.approx(

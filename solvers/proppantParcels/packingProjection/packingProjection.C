@@ -327,6 +327,7 @@ Foam::label Foam::packingProjection<CloudType>::apply(CloudType& cloud) const
     }
 
     label nMoved = 0;
+    label nCrossed = 0;
     label sweep = 0;
     for (; sweep < maxSweeps_; ++sweep)
     {
@@ -373,7 +374,7 @@ Foam::label Foam::packingProjection<CloudType>::apply(CloudType& cloud) const
         }
         if (Pstream::parRun())
         {
-            exchange(cloud, out, cellParcels, volP);
+            nCrossed += exchange(cloud, out, cellParcels, volP);
         }
     }
 
@@ -382,7 +383,13 @@ Foam::label Foam::packingProjection<CloudType>::apply(CloudType& cloud) const
     {
         Info<< "Packing projection: " << nMoved << " parcels moved in " << sweep
             << " sweeps, largest particle fraction " << thetaBefore << " -> "
-            << gMax(volP/V) << endl;
+            << gMax(volP/V);
+        if (Pstream::parRun())
+        {
+            Info<< " (" << returnReduce(nCrossed, sumOp<label>())
+                << " of them across processor faces)";
+        }
+        Info<< endl;
     }
     return nMoved;
 }
