@@ -232,6 +232,17 @@ def test_mppic_averaging_crosses_processor_patches(tmp_path, toolchain):
     assert np.max(np.abs(fields[2] - fields[1])) <= 2e-10
 
 
+def _write_weights(case_dir, left, right):
+    """0/w on the paper mesh (100 x 25): `left` in the left half, `right` in the right."""
+    weights = " ".join(str(left if ix < 50 else right) for _ in range(25) for ix in range(100))
+    (case_dir / "0" / "w").write_text(
+        "FoamFile { version 2.0; format ascii; class volScalarField; object w; }\n"
+        "dimensions [0 0 0 0 0 0 0];\n"
+        f"internalField nonuniform List<scalar> 2500({weights});\n"
+        'boundaryField { ".*" { type zeroGradient; } frontAndBack { type empty; } }\n'
+    )
+
+
 def test_slot_strips_follow_a_weight_field(tmp_path, toolchain):
     """decomposePar's weightField reaches slotStrips: cells of weight 3 in the left half and
     1 in the right put the cut of two strips at a third of the slot (33 of 100 columns)."""
@@ -239,19 +250,29 @@ def test_slot_strips_follow_a_weight_field(tmp_path, toolchain):
     case.set("numberOfSubdomains", 2)
     case_dir = render_case(case, "concentration", tmp_path / "weighted")
     (case_dir / "0").mkdir()
-    weights = " ".join("3" if ix < 50 else "1" for _ in range(25) for ix in range(100))
-    (case_dir / "0" / "w").write_text(
-        "FoamFile { version 2.0; format ascii; class volScalarField; object w; }\n"
-        "dimensions [0 0 0 0 0 0 0];\n"
-        f"internalField nonuniform List<scalar> 2500({weights});\n"
-        'boundaryField { ".*" { type zeroGradient; } frontAndBack { type empty; } }\n'
-    )
+    _write_weights(case_dir, left=3, right=1)
     with open(case_dir / "system" / "decomposeParDict", "a") as fh:
         fh.write("weightField w;\n")
     for args in (["blockMesh"], ["decomposePar", "-force"]):
         out = toolchain.run(args, cwd=case_dir)
         assert out.returncode == 0, out.stdout[-2000:]
     assert re.findall(r"Number of cells = (\d+)", out.stdout) == ["825", "1675"]
+
+
+def test_slot_strips_refuse_a_negative_weight(tmp_path, toolchain):
+    """A weightField below 0 would pull the cut across the heavy columns: slotStrips stops
+    with the count of such cells and the lowest value."""
+    case = paper_case(1000)
+    case.set("numberOfSubdomains", 2)
+    case_dir = render_case(case, "concentration", tmp_path / "negative")
+    (case_dir / "0").mkdir()
+    _write_weights(case_dir, left=3, right=-1)
+    with open(case_dir / "system" / "decomposeParDict", "a") as fh:
+        fh.write("weightField w;\n")
+    for args in (["blockMesh"], ["decomposePar", "-force"]):
+        out = toolchain.run(args, cwd=case_dir)
+    assert out.returncode != 0
+    assert "has 1250 cells below 0 or not a number (lowest -1)" in out.stdout + out.stderr
 
 
 def _packed_columns(tmp_path, n_ranks):
@@ -331,13 +352,7 @@ def test_redistribute_par_resplits_strips_by_a_weight_field(tmp_path, toolchain)
     case_dir = render_case(case, "concentration", tmp_path / "redistribute")
     for args in (["blockMesh"], ["sh", "-c", "rm -rf 0 && cp -r 0.orig 0"]):
         assert toolchain.run(args, cwd=case_dir).returncode == 0
-    weights = " ".join("3" if ix < 50 else "1" for _ in range(25) for ix in range(100))
-    (case_dir / "0" / "w").write_text(
-        "FoamFile { version 2.0; format ascii; class volScalarField; object w; }\n"
-        "dimensions [0 0 0 0 0 0 0];\n"
-        f"internalField nonuniform List<scalar> 2500({weights});\n"
-        'boundaryField { ".*" { type zeroGradient; } frontAndBack { type empty; } }\n'
-    )
+    _write_weights(case_dir, left=3, right=1)
     out = toolchain.run(["decomposePar", "-force"], cwd=case_dir)
     assert re.findall(r"Number of cells = (\d+)", out.stdout) == ["1250", "1250"]
     with open(case_dir / "system" / "decomposeParDict", "a") as fh:

@@ -119,10 +119,26 @@ Foam::labelList Foam::slotStrips::stripRanks
     const scalar span = nPoints ? sorted.last() - sorted.first() : 0;
     const scalar sameColumn = 1e-6*max(span, VSMALL);
 
+    // A negative (or NaN) weight would pull a cut across the heavy columns
     scalar total = 0;
+    label nBad = 0;
+    scalar lowest = GREAT;
     forAll(x, i)
     {
-        total += weighted ? pointWeights[i] : 1;
+        const scalar w = weighted ? pointWeights[i] : 1;
+        if (!(w >= 0))
+        {
+            ++nBad;
+            lowest = min(lowest, w);
+        }
+        total += w;
+    }
+    if (nBad)
+    {
+        FatalErrorInFunction
+            << "slotStrips: the weightField of decomposeParDict has " << nBad
+            << " cells below 0 or not a number (lowest " << lowest
+            << "); cell weights must be >= 0" << exit(FatalError);
     }
     if (weighted && total <= 0)
     {
