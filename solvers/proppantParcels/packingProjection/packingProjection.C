@@ -114,7 +114,7 @@ Foam::label Foam::packingProjection<CloudType>::receivingFace
 
 
 template<class CloudType>
-void Foam::packingProjection<CloudType>::handOver
+bool Foam::packingProjection<CloudType>::handOver
 (
     CloudType& cloud,
     const label celli,
@@ -197,13 +197,15 @@ void Foam::packingProjection<CloudType>::handOver
             (
                 static_cast<IDLList<parcelType>&>(cloud).remove(&p)
             );
-            return;
+            return true;
         }
     }
 
     // The parcel now belongs to the cell it reached (normally the neighbour)
-    cellParcels[p.cell()].append(&p);
-    volP[p.cell()] += parcelVolume;
+    const label reached = p.cell();
+    cellParcels[reached].append(&p);
+    volP[reached] += parcelVolume;
+    return reached != celli;
 }
 
 
@@ -365,10 +367,19 @@ Foam::label Foam::packingProjection<CloudType>::apply(CloudType& cloud) const
                 {
                     break;
                 }
-                handOver
+                // (a parcel that could not leave, e.g. stopped by a wall
+                // short of a processor face, ends this donor's turn)
+                if
                 (
-                    cloud, celli, facei, cellParcels, volP, nbrTheta, nbrV, out
-                );
+                    !handOver
+                    (
+                        cloud, celli, facei, cellParcels, volP, nbrTheta, nbrV,
+                        out
+                    )
+                )
+                {
+                    break;
+                }
                 ++nMoved;
             }
         }

@@ -108,8 +108,9 @@ class packingProjection
 
         //- Move the parcel of celli nearest to facei across it; the
         //  bookkeeping of the parcel lists and cell volumes follows it (a
-        //  parcel on a processor face goes into the outbox)
-        void handOver
+        //  parcel on a processor face goes into the outbox). False when the
+        //  parcel is still in celli.
+        bool handOver
         (
             CloudType& cloud,
             const label celli,
