@@ -252,8 +252,10 @@ def main() -> None:
         "target_ratio": 3.0,
         "repeats": len(ours_runs),
         "ratio_per_run": [o / s for o, s in zip(ours_runs, stock_runs, strict=True)],
-        # where our fastest run spent its time (pEqn: pressure, CEqn: concentration update,
-        # properties: viscosity, density and the balance)
+        # where our fastest run spent its time (pEqn: pressure, CEqn: concentration update, and
+        # of it CEqn::flux, ::settling, ::limiter and ::residual over all its RK3 stages;
+        # properties: viscosity and density; buoyancyRate: the sub-step check; balance: the
+        # balance file's row)
         "concentrationTransportFoam_stage_s_per_step": stages,
     }
     if args.json:

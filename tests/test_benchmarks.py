@@ -32,10 +32,14 @@ def test_concentration_benchmark_reports_a_ratio():
     assert r["ratio"] == pytest.approx(ours / stock, rel=1e-12)
     assert r["repeats"] == 1 and r["ratio_per_run"] == pytest.approx([r["ratio"]], rel=1e-12)
     # The stages of our solver's step account for its time loop (the rest is the write
-    # and the log).
+    # check and the log).
     stages = r["concentrationTransportFoam_stage_s_per_step"]
-    assert set(stages) == {"pEqn", "CEqn", "properties"}
-    assert 0.8 < sum(stages.values()) / r["concentrationTransportFoam_s_per_step"] <= 1.0
+    step = {"buoyancyRate", "pEqn", "CEqn", "properties", "balance"}
+    parts = {"CEqn::flux", "CEqn::settling", "CEqn::limiter", "CEqn::residual"}
+    assert set(stages) == step | parts
+    assert 0.85 < sum(stages[s] for s in step) / r["concentrationTransportFoam_s_per_step"] <= 1.0
+    # CEqn's parts are inside it (vanLeer + Euler here: no limiter work, but its section runs)
+    assert 0.5 < sum(stages[s] for s in parts) / stages["CEqn"] <= 1.0
 
 
 def test_mppic_benchmark_reports_ratio_parcels_and_sensitivity():

@@ -44,7 +44,8 @@ def test_stencils_are_built_once_per_mesh(tmp_path, toolchain):
     log = _log(r["case_dir"])
     steps = len(re.findall(r"^Time = ", log, flags=re.M))
     assert steps == r["steps"] == 64
-    # The scheme is constructed at every RK3 stage (3 x 64 times); the stencils once.
+    # The scheme is selected once for the run and its stencils are built once, not at each of
+    # the 3 x 64 RK3 stages.
     assert log.count("WENO5: built the upwind stencils") == 1
     assert "stencil sets built: 1" in log
     # A periodic 16 x 16 box: every face has the full stencil, the seams included.
@@ -158,6 +159,26 @@ def test_non_hexahedral_cells_are_refused_by_name(tmp_path, toolchain):
     assert re.search(
         r"WENO5 needs a hexahedral mesh: cell \d+ at \(.*\) is a prism", _log(case_dir)
     )
+
+
+def test_a_convection_scheme_without_a_face_interpolation_is_refused_by_name(tmp_path, toolchain):
+    """The concentration update needs the face values of `Gauss <scheme>`; a user who edits
+    div(phiS,C) to another convection scheme is told so at start-up, with the entry's name."""
+    case = base_case("bounded")
+    case.closed = True
+    for name, value in (("cellsX", 4), ("cellsY", 4), ("endTime", 0.01), ("writeInterval", 0.01)):
+        case.set(name, value)
+    case_dir = tmp_path / "bounded"
+    render_case(case, METHOD, case_dir)
+    schemes = case_dir / "system" / "fvSchemes"
+    text = schemes.read_text()
+    assert "Gauss $convectionScheme" in text
+    schemes.write_text(text.replace("Gauss $convectionScheme", "bounded Gauss $convectionScheme"))
+    result = run_case(case_dir)
+    assert not result.ok
+    log = _log(case_dir)
+    assert "divSchemes div(phiS,C): 'bounded' is not supported" in log
+    assert "Gauss <scheme>" in log
 
 
 @pytest.mark.skipif(shutil.which("mpirun") is None, reason="mpirun not installed")

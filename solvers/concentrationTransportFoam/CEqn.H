@@ -32,64 +32,93 @@
     label nLimitedFaces = 0;
 
     // Net proppant volume out through each patch in this step [m3].
-    scalarField patchFlux(mesh.boundary().size(), 0);
+    // The slot's own patches only: they come first and alike on every
+    // processor (processor patches differ per rank, and what crosses them
+    // stays in the slot).
+    label nSlotPatches = 0;
+    while
+    (
+        nSlotPatches < mesh.boundary().size()
+     && !isA<processorFvPatch>(mesh.boundary()[nSlotPatches])
+    )
+    {
+        ++nSlotPatches;
+    }
+    scalarField patchFlux(nSlotPatches, 0);
 
     // Explicit residuals R = net particle outflow/capacity per cell of every
     // transported field (C, or each proppant class's: cell values only, the
     // update is followed by correctBoundaryConditions), from the fluxes of
     // the current stage values; their boundary flux into patchFlux.
     const label nFields = transported.size();
+    const bool bounded = controls.boundedConvection();
+    // Each field's face fluxes: the scheme's (phiC) and, for the limiter,
+    // first-order upwind's (phiLow), both with the settling flux; allocated
+    // once a step and overwritten by every stage.
+    PtrList<surfaceScalarField> phiC(nFields);
+    PtrList<surfaceScalarField> phiLow(bounded ? nFields : 0);
+    forAll(transported, i)
+    {
+        const dimensionedScalar zeroFlux
+        (
+            "0", phiS.dimensions()*transported[i].dimensions(), Zero
+        );
+        const IOobject io
+        (
+            "phiC." + transported[i].name(), runTime.timeName(), mesh,
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        );
+        phiC.set(i, new surfaceScalarField(io, mesh, zeroFlux));
+        if (bounded)
+        {
+            phiLow.set(i, new surfaceScalarField(io, mesh, zeroFlux));
+        }
+    }
     auto residuals = [&](const scalar weight)
     {
-        PtrList<surfaceScalarField> phiC(nFields);
+        addProfiling(CEqnFlux, "concentrationTransport::CEqn::flux");
         forAll(transported, i)
         {
-            phiC.set
+            convectiveFluxes
             (
-                i,
-                new surfaceScalarField
-                (
-                    fvc::flux(phiS, transported[i], "div(phiS,C)")
-                )
+                CInterpolation(), phiS, transported[i], phiC[i],
+                bounded ? &phiLow[i] : nullptr
             );
         }
-        PtrList<surfaceScalarField> phiSettling(nFields);
+        endProfiling(CEqnFlux);
+        addProfiling(CEqnSettling, "concentrationTransport::CEqn::settling");
         if (controls.settling())
         {
             if (classSettling)
             {
-                phiSettling = classSettling->faceFluxes(transported, gDotSf);
+                const PtrList<surfaceScalarField> phiSettling
+                (
+                    classSettling->faceFluxes(transported, gDotSf)
+                );
+                forAll(phiC, i)
+                {
+                    phiC[i] += phiSettling[i];
+                    if (bounded)
+                    {
+                        phiLow[i] += phiSettling[i];
+                    }
+                }
             }
             else
             {
-                phiSettling.set(0, settling.faceFlux(C, gDotSf).ptr());
-            }
-            forAll(phiC, i)
-            {
-                phiC[i] += phiSettling[i];
+                settling.addFaceFlux
+                (
+                    C, gDotSf, phiC[0], bounded ? &phiLow[0] : nullptr
+                );
             }
         }
-        if (controls.boundedConvection())
+        endProfiling(CEqnSettling);
+        addProfiling(CEqnLimiter, "concentrationTransport::CEqn::limiter");
+        if (bounded)
         {
             // Each call is one forward-Euler step of size dt from the stage
             // values (every SSP-RK3 stage is): limit toward upwind + the
             // same settling flux.
-            PtrList<surfaceScalarField> phiLow(nFields);
-            forAll(phiLow, i)
-            {
-                phiLow.set
-                (
-                    i,
-                    new surfaceScalarField
-                    (
-                        phiS*upwindC.interpolate(transported[i])
-                    )
-                );
-                if (controls.settling())
-                {
-                    phiLow[i] += phiSettling[i];
-                }
-            }
             nLimitedFaces +=
                 classSettling
               ? limitFluxesToBounds
@@ -101,19 +130,17 @@
                     phiC[0], phiLow[0], C, capacity, dt, CLower, CUpper
                 );
         }
+        endProfiling(CEqnLimiter);
+        addProfiling(CEqnResidual, "concentrationTransport::CEqn::residual");
         List<scalarField> R(nFields);
         forAll(phiC, i)
         {
-            // The slot's own patches only: they come first and alike on
-            // every processor (processor patches differ per rank, and what
-            // crosses them stays in the slot).
+            // This rank's part: the sum over the ranks is taken once a
+            // step, not once a stage.
             forAll(patchFlux, patchi)
             {
-                if (!isA<processorFvPatch>(mesh.boundary()[patchi]))
-                {
-                    patchFlux[patchi] +=
-                        weight*dt*gSum(phiC[i].boundaryField()[patchi]);
-                }
+                patchFlux[patchi] +=
+                    weight*dt*sum(phiC[i].boundaryField()[patchi]);
             }
             R[i].setSize(mesh.nCells(), Zero);
             scalarField& Ri = R[i];
@@ -188,6 +215,8 @@
         stage(&C0, 1.0/3.0, 2.0/3.0, 2.0/3.0);
     }
 
+    Pstream::listCombineGather(patchFlux, plusEqOp<scalar>());
+    Pstream::listCombineScatter(patchFlux);
     forAll(patchFlux, patchi)
     {
         if (patchFlux[patchi] < 0)

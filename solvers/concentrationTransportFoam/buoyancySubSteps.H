@@ -18,21 +18,15 @@ label nBuoyancy = 1;
 scalar buoyancyRate = 0;
 if (!controls.prescribedFlow())
 {
-    const surfaceScalarField across
-    (
-        1 - sqr((mesh.Sf()/mesh.magSf()) & gHat)
-    );
+    addProfiling(buoyancy, "concentrationTransport::buoyancyRate");
+    // lambda = buoyancyExchangeFactor |dC/dy|_f/mu_f (createFields.H)
     const surfaceScalarField dCdy
     (
         mag(fvc::interpolate(fvc::grad(C)) & gHat)
     );
-    // The cell height of a face (the mesh is one cell thick) and the
-    // distance between its cell centres
-    const surfaceScalarField height(mesh.magSf()/meshThickness);
     const surfaceScalarField lambda
     (
-        2*apertureMobility/(fvc::interpolate(mu)*apertureRatioF)
-       *mag(g)*(rhoP - rhoF)*dCdy*sqr(height*mesh.deltaCoeffs())*across
+        buoyancyExchangeFactor*dCdy/fvc::interpolate(mu)
     );
     buoyancyRate = gMax(lambda.primitiveField());
     nBuoyancy = max

@@ -38,7 +38,10 @@ Description
     postProcessing/proppantBalance/0/proppantBalance.dat.
 
     With `profiling { active true; }` in controlDict, <time>/uniform/profiling
-    gives the time of the stages pEqn, CEqn and properties.
+    gives the time of the stages buoyancyRate (the sub-step check), pEqn,
+    CEqn, properties and balance (the balance file's row), and of CEqn's
+    parts in all its RK3 stages: flux (the scheme's and upwind's face
+    fluxes), settling, limiter and residual.
 
 \*---------------------------------------------------------------------------*/
 
@@ -50,7 +53,7 @@ Description
 #include "concentrationControls.H"
 #include "kynchSettlingFlux.H"
 #include "multiClassSettling.H"
-#include "upwind.H"
+#include "convectiveFluxes.H"
 #include "boundedFluxLimiter.H"
 #include "slotAperture.H"
 #include "processorFvPatch.H"

@@ -185,6 +185,18 @@ const surfaceScalarField ghf("ghf", g & mesh.Cf());
 const dimensionedScalar rhoF("rhoF", dimDensity, closures.rhoFluid());
 const dimensionedScalar rhoP("rhoP", dimDensity, closures.rhoParticle());
 
+// The fixed part of the buoyancy exchange rate (buoyancySubSteps.H),
+// lambda = this |dC/dy|_f/mu_f: the face's cell height (the mesh is one cell
+// thick) over the distance between its cell centres, squared, on faces
+// across gravity only.
+const surfaceScalarField buoyancyExchangeFactor
+(
+    "buoyancyExchangeFactor",
+    2*apertureMobility/apertureRatioF*mag(g)*(rhoP - rhoF)
+   *sqr(mesh.magSf()/meshThickness*mesh.deltaCoeffs())
+   *(1 - sqr((mesh.Sf()/mesh.magSf()) & gHat))
+);
+
 volScalarField rho
 (
     IOobject("rhoSlurry", runTime.timeName(), mesh, IOobject::NO_READ,
@@ -222,8 +234,12 @@ surfaceScalarField phiS
     (fvc::interpolate(Us) & mesh.Sf())*apertureRatioF
 );
 
-// First-order upwind face values of C: the low-order flux of the limiter.
-const upwind<scalar> upwindC(mesh, phiS);
+// The face interpolation of C's convection (fvSchemes div(phiS,C)), selected
+// once; every concentration stage's fluxes come from it (convectiveFluxes).
+const tmp<surfaceInterpolationScheme<scalar>> CInterpolation
+(
+    convectionInterpolation(mesh, phiS, "div(phiS,C)")
+);
 
 // Global bounds of the bounded-flux limiter
 const Pair<scalar> CBounds(controls.limiterBounds(C, closures.closePacking()));

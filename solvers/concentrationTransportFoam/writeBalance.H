@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 
 {
+    addProfiling(balance, "concentrationTransport::balance");
     const scalar inventory = proppantInventory();
     const scalar error = (inventory - inventory0) - (proppantIn - proppantOut);
     if (balanceFile.valid())

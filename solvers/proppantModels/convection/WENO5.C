@@ -45,28 +45,107 @@ Foam::scalar Foam::WENO5::faceValue
         return (a0*q0 + a1*q1)/(a0 + a1);
     }
 
-    const scalar q0 = (2*v1 - 7*v2 + 11*v3)/6.0;
-    const scalar q1 = (-v2 + 5*v3 + 2*v4)/6.0;
-    const scalar q2 = (2*v3 + 5*v4 - v5)/6.0;
-
-    const scalar b0 =
-        (13.0/12.0)*sqr(v1 - 2*v2 + v3) + 0.25*sqr(v1 - 4*v2 + 3*v3);
-    const scalar b1 =
-        (13.0/12.0)*sqr(v2 - 2*v3 + v4) + 0.25*sqr(v2 - v4);
-    const scalar b2 =
-        (13.0/12.0)*sqr(v3 - 2*v4 + v5) + 0.25*sqr(3*v3 - 4*v4 + v5);
-
-    // a_k = d_k/s_k, scaled by s0 s1 s2 so that one division remains (the
-    // products stay within 1e-36 and 1e12 for volume fractions)
-    const scalar s0 = sqr(eps + b0);
-    const scalar s1 = sqr(eps + b1);
-    const scalar s2 = sqr(eps + b2);
-    const scalar a0 = 0.1*s1*s2;
-    const scalar a1 = 0.6*s0*s2;
-    const scalar a2 = 0.3*s0*s1;
-
-    return (a0*q0 + a1*q1 + a2*q2)/(a0 + a1 + a2);
+    return fullStencilValue(v1, v2, v3, v4, v5);
 }
+
+
+namespace
+{
+
+// The WENO5 face value of every face a stencil reaches, from the side of
+// the flux: P-2 P-1 P | N N+1 N+2 (s holds P-2, P-1, N+1, N+2); against
+// the flux the stencil is mirrored. C holds the cell values followed by the
+// halo. visit(patchi, i, upwind value, WENO5 value), patchi -1 for internal
+// faces; cyclic and processor patches carry the stencil across the seam
+// (both sides of a processor face compute the same value from the same five
+// cells), other patches have no stencil and are not visited.
+template<class Visit>
+void visitFaceValues
+(
+    const Foam::fvMesh& mesh,
+    const Foam::WENO5Stencil& stencil,
+    const Foam::surfaceScalarField& phi,
+    const Foam::scalarField& C,
+    Visit&& visit
+)
+{
+    using namespace Foam;
+    auto value = [&C](const label c) { return c >= 0 ? C[c] : 0.0; };
+    auto faceValue = [&]
+    (
+        const scalar flux, const label P, const label N,
+        const WENO5Stencil::faceStencil& s
+    )
+    {
+        if (flux >= 0)  // upwind's pos0 weights
+        {
+            return WENO5::faceValue
+            (
+                value(s[0]), value(s[1]), C[P], C[N], value(s[2]),
+                s[0] >= 0, s[1] >= 0, s[2] >= 0
+            );
+        }
+        return WENO5::faceValue
+        (
+            value(s[3]), value(s[2]), C[N], C[P], value(s[1]),
+            s[3] >= 0, s[2] >= 0, s[1] >= 0
+        );
+    };
+
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    const List<WENO5Stencil::faceStencil>& sI = stencil.internal();
+    const scalarField& phiI = phi.primitiveField();
+    forAll(sI, facei)
+    {
+        const scalar f = phiI[facei];
+        const label P = own[facei];
+        const label N = nei[facei];
+        const WENO5Stencil::faceStencil& s = sI[facei];
+        // Most faces have the whole stencil on the upwind side: no checks
+        if (f >= 0 && s[0] >= 0 && s[1] >= 0 && s[2] >= 0)
+        {
+            visit
+            (
+                -1, facei, C[P],
+                WENO5::fullStencilValue(C[s[0]], C[s[1]], C[P], C[N], C[s[2]])
+            );
+        }
+        else if (f < 0 && s[1] >= 0 && s[2] >= 0 && s[3] >= 0)
+        {
+            visit
+            (
+                -1, facei, C[N],
+                WENO5::fullStencilValue(C[s[3]], C[s[2]], C[N], C[P], C[s[1]])
+            );
+        }
+        else
+        {
+            visit(-1, facei, f >= 0 ? C[P] : C[N], faceValue(f, P, N, s));
+        }
+    }
+
+    forAll(mesh.boundary(), patchi)
+    {
+        const List<WENO5Stencil::faceStencil>& sP = stencil.patch(patchi);
+        if (sP.empty())
+        {
+            continue;
+        }
+        const labelUList& faceCells = mesh.boundary()[patchi].faceCells();
+        const labelList& nbrCells = stencil.patchNeighbourCells(patchi);
+        const scalarField& phiP = phi.boundaryField()[patchi];
+        forAll(sP, i)
+        {
+            const scalar f = phiP[i];
+            const label P = faceCells[i];
+            const label N = nbrCells[i];
+            visit(patchi, i, f >= 0 ? C[P] : C[N], faceValue(f, P, N, sP[i]));
+        }
+    }
+}
+
+} // End anonymous namespace
 
 
 Foam::tmp<Foam::surfaceScalarField>
@@ -74,7 +153,6 @@ Foam::WENO5::correction(const volScalarField& vf) const
 {
     const fvMesh& mesh = this->mesh();
     const WENO5Stencil& stencil = WENO5Stencil::New(mesh);
-    const surfaceScalarField& phi = this->faceFlux_;
 
     tmp<surfaceScalarField> tcorr
     (
@@ -94,67 +172,64 @@ Foam::WENO5::correction(const volScalarField& vf) const
         )
     );
     surfaceScalarField& corr = tcorr.ref();
-
-    // The cell values, followed in a decomposed run by the halo the
-    // stencils reach across processor patches
-    const tmp<scalarField> tC = stencil.withHalo(vf.primitiveField());
-    const scalarField& C = tC();
-    auto value = [&C](const label c) { return c >= 0 ? C[c] : 0.0; };
-
-    // Face value from the side of the flux: P-2 P-1 P | N N+1 N+2 (s holds
-    // P-2, P-1, N+1, N+2); against the flux the stencil is mirrored.
-    auto faceCorrection = [&]
-    (
-        const scalar flux, const label P, const label N,
-        const WENO5Stencil::faceStencil& s
-    )
-    {
-        if (flux >= 0)  // upwind's pos0 weights
-        {
-            return faceValue
-            (
-                value(s[0]), value(s[1]), C[P], C[N], value(s[2]),
-                s[0] >= 0, s[1] >= 0, s[2] >= 0
-            ) - C[P];
-        }
-        return faceValue
-        (
-            value(s[3]), value(s[2]), C[N], C[P], value(s[1]),
-            s[3] >= 0, s[2] >= 0, s[1] >= 0
-        ) - C[N];
-    };
-
-    const labelUList& own = mesh.owner();
-    const labelUList& nei = mesh.neighbour();
-    const List<WENO5Stencil::faceStencil>& sI = stencil.internal();
     scalarField& corrI = corr.primitiveFieldRef();
-    const scalarField& phiI = phi.primitiveField();
-    forAll(corrI, facei)
-    {
-        corrI[facei] =
-            faceCorrection(phiI[facei], own[facei], nei[facei], sI[facei]);
-    }
-
-    // Cyclic and processor patches carry the stencil across the seam; other
-    // boundary faces keep the patch value (no correction). Both sides of a
-    // processor face compute the same face value from the same five cells.
     surfaceScalarField::Boundary& corrB = corr.boundaryFieldRef();
-    forAll(corrB, patchi)
-    {
-        const List<WENO5Stencil::faceStencil>& sP = stencil.patch(patchi);
-        if (sP.empty())
+
+    const tmp<scalarField> tC = stencil.withHalo(vf.primitiveField());
+    visitFaceValues
+    (
+        mesh, stencil, this->faceFlux_, tC(),
+        [&](const label patchi, const label i, const scalar up, const scalar v)
         {
-            continue;
+            (patchi < 0 ? corrI[i] : corrB[patchi][i]) = v - up;
         }
-        const labelUList& faceCells = mesh.boundary()[patchi].faceCells();
-        const labelList& nbrCells = stencil.patchNeighbourCells(patchi);
-        const scalarField& phiP = phi.boundaryField()[patchi];
-        scalarField& cP = corrB[patchi];
-        forAll(cP, i)
+    );
+    return tcorr;
+}
+
+
+void Foam::WENO5::fluxes
+(
+    const volScalarField& vf,
+    surfaceScalarField& phiLow,
+    surfaceScalarField& phiHigh
+) const
+{
+    const fvMesh& mesh = this->mesh();
+    const WENO5Stencil& stencil = WENO5Stencil::New(mesh);
+    const surfaceScalarField& phi = this->faceFlux_;
+
+    scalarField& lowI = phiLow.primitiveFieldRef();
+    scalarField& highI = phiHigh.primitiveFieldRef();
+    surfaceScalarField::Boundary& lowB = phiLow.boundaryFieldRef();
+    surfaceScalarField::Boundary& highB = phiHigh.boundaryFieldRef();
+    forAll(lowB, patchi)
+    {
+        if (stencil.patch(patchi).empty())
         {
-            cP[i] = faceCorrection(phiP[i], faceCells[i], nbrCells[i], sP[i]);
+            lowB[patchi] = phi.boundaryField()[patchi]*vf.boundaryField()[patchi];
+            highB[patchi] = lowB[patchi];
         }
     }
 
-    return tcorr;
+    const tmp<scalarField> tC = stencil.withHalo(vf.primitiveField());
+    const scalarField& phiI = phi.primitiveField();
+    visitFaceValues
+    (
+        mesh, stencil, phi, tC(),
+        [&](const label patchi, const label i, const scalar up, const scalar v)
+        {
+            if (patchi < 0)
+            {
+                lowI[i] = phiI[i]*up;
+                highI[i] = phiI[i]*v;
+            }
+            else
+            {
+                const scalar f = phi.boundaryField()[patchi][i];
+                lowB[patchi][i] = f*up;
+                highB[patchi][i] = f*v;
+            }
+        }
+    );
 }

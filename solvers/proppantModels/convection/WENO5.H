@@ -89,6 +89,13 @@ public:
         const bool has1, const bool has2, const bool has5
     );
 
+    //- The same with the full five-cell stencil (inline: most faces)
+    static inline scalar fullStencilValue
+    (
+        const scalar v1, const scalar v2, const scalar v3,
+        const scalar v4, const scalar v5
+    );
+
     virtual bool corrected() const
     {
         return true;
@@ -98,8 +105,52 @@ public:
     (
         const volScalarField& vf
     ) const;
+
+    //- The upwind and the WENO5 fluxes of vf in one pass over the stencils:
+    //  phiLow = phi vf_upwind, phiHigh = phi vf_WENO5 at every face (on a
+    //  patch without a stencil both are phi times the patch value), phi
+    //  being the scheme's face flux. The same face values as
+    //  interpolate() (upwind + correction), without its temporaries.
+    void fluxes
+    (
+        const volScalarField& vf,
+        surfaceScalarField& phiLow,
+        surfaceScalarField& phiHigh
+    ) const;
 };
 
 } // End namespace Foam
+
+
+inline Foam::scalar Foam::WENO5::fullStencilValue
+(
+    const scalar v1, const scalar v2, const scalar v3,
+    const scalar v4, const scalar v5
+)
+{
+    // 6 q_k: the 1/6 goes into the one division below (a division by 6 is
+    // not a multiplication in IEEE arithmetic, and divisions are slow)
+    const scalar q0 = 2*v1 - 7*v2 + 11*v3;
+    const scalar q1 = -v2 + 5*v3 + 2*v4;
+    const scalar q2 = 2*v3 + 5*v4 - v5;
+
+    const scalar b0 =
+        (13.0/12.0)*sqr(v1 - 2*v2 + v3) + 0.25*sqr(v1 - 4*v2 + 3*v3);
+    const scalar b1 =
+        (13.0/12.0)*sqr(v2 - 2*v3 + v4) + 0.25*sqr(v2 - v4);
+    const scalar b2 =
+        (13.0/12.0)*sqr(v3 - 2*v4 + v5) + 0.25*sqr(3*v3 - 4*v4 + v5);
+
+    // a_k = d_k/s_k, scaled by s0 s1 s2 so that one division remains (the
+    // products stay within 1e-36 and 1e12 for volume fractions)
+    const scalar s0 = sqr(eps + b0);
+    const scalar s1 = sqr(eps + b1);
+    const scalar s2 = sqr(eps + b2);
+    const scalar a0 = 0.1*s1*s2;
+    const scalar a1 = 0.6*s0*s2;
+    const scalar a2 = 0.3*s0*s1;
+
+    return (a0*q0 + a1*q1 + a2*q2)/(6*(a0 + a1 + a2));
+}
 
 #endif

@@ -36,18 +36,15 @@ Foam::label Foam::limitFluxToBounds
         const label N = nei[facei];
         lowOut[P] += phiLI[facei];
         lowOut[N] -= phiLI[facei];
+        // A > 0 takes from P and gives to N (without branches: the sign
+        // of A is as good as random where the limiter matters)
         const scalar A = phiHI[facei] - phiLI[facei];
-        // A > 0 takes from P and gives to N
-        if (A > 0)
-        {
-            Pminus[P] -= A;
-            Pplus[N] += A;
-        }
-        else
-        {
-            Pplus[P] -= A;
-            Pminus[N] += A;
-        }
+        const scalar give = max(A, scalar(0));
+        const scalar take = min(A, scalar(0));
+        Pminus[P] -= give;
+        Pplus[N] += give;
+        Pplus[P] -= take;
+        Pminus[N] += take;
     }
     forAll(mesh.boundary(), patchi)
     {
@@ -107,12 +104,15 @@ Foam::label Foam::limitFluxToBounds
     };
     forAll(phiHI, facei)
     {
+        const label P = own[facei];
+        const label N = nei[facei];
         const scalar A = phiHI[facei] - phiLI[facei];
-        const scalar theta = A > 0
-            ? min(Rm[own[facei]], Rp[nei[facei]])
-            : min(Rp[own[facei]], Rm[nei[facei]]);
-        if (significant(theta, A, own[facei])) { ++nLimited; }
-        phiHI[facei] = phiLI[facei] + theta*A;
+        const scalar theta = A > 0 ? min(Rm[P], Rp[N]) : min(Rp[P], Rm[N]);
+        if (theta < 1)
+        {
+            nLimited += significant(theta, A, P);
+            phiHI[facei] = phiLI[facei] + theta*A;
+        }
     }
 
     surfaceScalarField::Boundary& phiHB = phiHigh.boundaryFieldRef();

@@ -95,6 +95,73 @@ Foam::scalar Foam::kynchSettlingFlux::maxWaveSpeed() const
 }
 
 
+template<class Visit>
+void Foam::kynchSettlingFlux::visitFaces
+(
+    const volScalarField& C,
+    const surfaceScalarField& gDotSf,
+    Visit&& visit
+) const
+{
+    const fvMesh& mesh = C.mesh();
+
+    // F per cell once; Godunov needs F and C of the two cells of a face.
+    const scalarField& Ci = C.primitiveField();
+    scalarField Fcell(Ci.size());
+    forAll(Ci, celli)
+    {
+        Fcell[celli] = F(Ci[celli]);
+    }
+
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    const scalarField& gDotSfI = gDotSf.primitiveField();
+    forAll(own, facei)
+    {
+        const scalar gs = gDotSfI[facei];
+        if (gs == 0)
+        {
+            continue;  // face parallel to gravity: no settling flux
+        }
+        const label o = own[facei];
+        const label n = nei[facei];
+        // gs > 0: Sf points down, so the owner is the upper cell.
+        visit
+        (
+            -1, facei,
+            gs > 0
+          ? gs*godunov(Ci[o], Ci[n], Fcell[o], Fcell[n])
+          : gs*godunov(Ci[n], Ci[o], Fcell[n], Fcell[o])
+        );
+    }
+
+    // Only coupled patches carry a settling flux: the slot's own walls,
+    // inlets and outlets are closed to it.
+    forAll(C.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& Cp = C.boundaryField()[patchi];
+        if (!Cp.coupled())
+        {
+            continue;
+        }
+        const scalarField Cin(Cp.patchInternalField());
+        const scalarField Cout(Cp.patchNeighbourField());
+        const fvsPatchScalarField& gsp = gDotSf.boundaryField()[patchi];
+        forAll(gsp, facei)
+        {
+            const scalar gs = gsp[facei];
+            visit
+            (
+                patchi, facei,
+                gs > 0
+              ? gs*godunov(Cin[facei], Cout[facei])
+              : gs*godunov(Cout[facei], Cin[facei])
+            );
+        }
+    }
+}
+
+
 Foam::tmp<Foam::surfaceScalarField> Foam::kynchSettlingFlux::faceFlux
 (
     const volScalarField& C,
@@ -106,60 +173,60 @@ Foam::tmp<Foam::surfaceScalarField> Foam::kynchSettlingFlux::faceFlux
     (
         new surfaceScalarField
         (
-            IOobject("phiSettling", mesh.time().timeName(), mesh),
+            IOobject
+            (
+                "phiSettling", mesh.time().timeName(), mesh,
+                IOobject::NO_READ, IOobject::NO_WRITE, false
+            ),
             mesh,
             dimensionedScalar("zero", dimVolume/dimTime, Zero)
         )
     );
     surfaceScalarField& flux = tflux.ref();
-
-    // F per cell once; Godunov needs F and C of the two cells of a face.
-    scalarField Fcell(C.size());
-    forAll(C, celli)
-    {
-        Fcell[celli] = F(C[celli]);
-    }
-
-    const labelUList& own = mesh.owner();
-    const labelUList& nei = mesh.neighbour();
-    forAll(own, facei)
-    {
-        const scalar gs = gDotSf[facei];
-        if (gs == 0)
+    scalarField& fluxI = flux.primitiveFieldRef();
+    surfaceScalarField::Boundary& fluxB = flux.boundaryFieldRef();
+    visitFaces
+    (
+        C, gDotSf,
+        [&](const label patchi, const label i, const scalar value)
         {
-            continue;  // face parallel to gravity: no settling flux
+            (patchi < 0 ? fluxI[i] : fluxB[patchi][i]) = value;
         }
-        const label o = own[facei];
-        const label n = nei[facei];
-        // gs > 0: Sf points down, so the owner is the upper cell.
-        flux[facei] =
-            gs > 0
-          ? gs*godunov(C[o], C[n], Fcell[o], Fcell[n])
-          : gs*godunov(C[n], C[o], Fcell[n], Fcell[o]);
-    }
-
-    forAll(flux.boundaryField(), patchi)
-    {
-        fvsPatchScalarField& fp = flux.boundaryFieldRef()[patchi];
-        const fvPatchScalarField& Cp = C.boundaryField()[patchi];
-        if (!Cp.coupled())
-        {
-            fp = 0;
-            continue;
-        }
-        const scalarField Cin(Cp.patchInternalField());
-        const scalarField Cout(Cp.patchNeighbourField());
-        const fvsPatchScalarField& gsp = gDotSf.boundaryField()[patchi];
-        forAll(fp, facei)
-        {
-            const scalar gs = gsp[facei];
-            fp[facei] =
-                gs > 0
-              ? gs*godunov(Cin[facei], Cout[facei])
-              : gs*godunov(Cout[facei], Cin[facei]);
-        }
-    }
+    );
     return tflux;
+}
+
+
+void Foam::kynchSettlingFlux::addFaceFlux
+(
+    const volScalarField& C,
+    const surfaceScalarField& gDotSf,
+    surfaceScalarField& flux,
+    surfaceScalarField* otherFlux
+) const
+{
+    scalarField& fluxI = flux.primitiveFieldRef();
+    surfaceScalarField::Boundary& fluxB = flux.boundaryFieldRef();
+    scalarField* otherI = otherFlux ? &otherFlux->primitiveFieldRef() : nullptr;
+    surfaceScalarField::Boundary* otherB =
+        otherFlux ? &otherFlux->boundaryFieldRef() : nullptr;
+    visitFaces
+    (
+        C, gDotSf,
+        [&](const label patchi, const label i, const scalar value)
+        {
+            if (patchi < 0)
+            {
+                fluxI[i] += value;
+                if (otherI) { (*otherI)[i] += value; }
+            }
+            else
+            {
+                fluxB[patchi][i] += value;
+                if (otherB) { (*otherB)[patchi][i] += value; }
+            }
+        }
+    );
 }
 
 

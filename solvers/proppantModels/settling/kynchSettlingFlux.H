@@ -46,6 +46,16 @@ class kynchSettlingFlux
     scalar Cpeak_;
     scalar Fpeak_;
 
+    //- visit(patchi, i, settling flux) at every face that carries one:
+    //  internal faces (patchi -1) not parallel to gravity, coupled patches
+    template<class Visit>
+    void visitFaces
+    (
+        const volScalarField& C,
+        const surfaceScalarField& gDotSf,
+        Visit&& visit
+    ) const;
+
 public:
 
     kynchSettlingFlux(const proppantClosures& closures, const label nTable = 4001);
@@ -80,6 +90,16 @@ public:
     (
         const volScalarField& C,
         const surfaceScalarField& gDotSf
+    ) const;
+
+    //- The same flux added to flux and, unless null, to otherFlux (the
+    //  concentration update's scheme and upwind fluxes), in place
+    void addFaceFlux
+    (
+        const volScalarField& C,
+        const surfaceScalarField& gDotSf,
+        surfaceScalarField& flux,
+        surfaceScalarField* otherFlux
     ) const;
 };
 
