@@ -95,15 +95,20 @@ Foam::scalar Foam::kynchSettlingFlux::maxWaveSpeed() const
 }
 
 
-template<class Visit>
-void Foam::kynchSettlingFlux::visitFaces
+void Foam::kynchSettlingFlux::addFaceFlux
 (
     const volScalarField& C,
     const surfaceScalarField& gDotSf,
-    Visit&& visit
+    surfaceScalarField& flux,
+    surfaceScalarField* otherFlux
 ) const
 {
     const fvMesh& mesh = C.mesh();
+    scalarField& fluxI = flux.primitiveFieldRef();
+    surfaceScalarField::Boundary& fluxB = flux.boundaryFieldRef();
+    scalarField* otherI = otherFlux ? &otherFlux->primitiveFieldRef() : nullptr;
+    surfaceScalarField::Boundary* otherB =
+        otherFlux ? &otherFlux->boundaryFieldRef() : nullptr;
 
     // F per cell once; Godunov needs F and C of the two cells of a face.
     const scalarField& Ci = C.primitiveField();
@@ -126,13 +131,15 @@ void Foam::kynchSettlingFlux::visitFaces
         const label o = own[facei];
         const label n = nei[facei];
         // gs > 0: Sf points down, so the owner is the upper cell.
-        visit
-        (
-            -1, facei,
+        const scalar value =
             gs > 0
           ? gs*godunov(Ci[o], Ci[n], Fcell[o], Fcell[n])
-          : gs*godunov(Ci[n], Ci[o], Fcell[n], Fcell[o])
-        );
+          : gs*godunov(Ci[n], Ci[o], Fcell[n], Fcell[o]);
+        fluxI[facei] += value;
+        if (otherI)
+        {
+            (*otherI)[facei] += value;
+        }
     }
 
     // Only coupled patches carry a settling flux: the slot's own walls,
@@ -150,83 +157,17 @@ void Foam::kynchSettlingFlux::visitFaces
         forAll(gsp, facei)
         {
             const scalar gs = gsp[facei];
-            visit
-            (
-                patchi, facei,
+            const scalar value =
                 gs > 0
               ? gs*godunov(Cin[facei], Cout[facei])
-              : gs*godunov(Cout[facei], Cin[facei])
-            );
+              : gs*godunov(Cout[facei], Cin[facei]);
+            fluxB[patchi][facei] += value;
+            if (otherB)
+            {
+                (*otherB)[patchi][facei] += value;
+            }
         }
     }
-}
-
-
-Foam::tmp<Foam::surfaceScalarField> Foam::kynchSettlingFlux::faceFlux
-(
-    const volScalarField& C,
-    const surfaceScalarField& gDotSf
-) const
-{
-    const fvMesh& mesh = C.mesh();
-    tmp<surfaceScalarField> tflux
-    (
-        new surfaceScalarField
-        (
-            IOobject
-            (
-                "phiSettling", mesh.time().timeName(), mesh,
-                IOobject::NO_READ, IOobject::NO_WRITE, false
-            ),
-            mesh,
-            dimensionedScalar("zero", dimVolume/dimTime, Zero)
-        )
-    );
-    surfaceScalarField& flux = tflux.ref();
-    scalarField& fluxI = flux.primitiveFieldRef();
-    surfaceScalarField::Boundary& fluxB = flux.boundaryFieldRef();
-    visitFaces
-    (
-        C, gDotSf,
-        [&](const label patchi, const label i, const scalar value)
-        {
-            (patchi < 0 ? fluxI[i] : fluxB[patchi][i]) = value;
-        }
-    );
-    return tflux;
-}
-
-
-void Foam::kynchSettlingFlux::addFaceFlux
-(
-    const volScalarField& C,
-    const surfaceScalarField& gDotSf,
-    surfaceScalarField& flux,
-    surfaceScalarField* otherFlux
-) const
-{
-    scalarField& fluxI = flux.primitiveFieldRef();
-    surfaceScalarField::Boundary& fluxB = flux.boundaryFieldRef();
-    scalarField* otherI = otherFlux ? &otherFlux->primitiveFieldRef() : nullptr;
-    surfaceScalarField::Boundary* otherB =
-        otherFlux ? &otherFlux->boundaryFieldRef() : nullptr;
-    visitFaces
-    (
-        C, gDotSf,
-        [&](const label patchi, const label i, const scalar value)
-        {
-            if (patchi < 0)
-            {
-                fluxI[i] += value;
-                if (otherI) { (*otherI)[i] += value; }
-            }
-            else
-            {
-                fluxB[patchi][i] += value;
-                if (otherB) { (*otherB)[patchi][i] += value; }
-            }
-        }
-    );
 }
 
 

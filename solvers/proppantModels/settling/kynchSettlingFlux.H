@@ -46,16 +46,6 @@ class kynchSettlingFlux
     scalar Cpeak_;
     scalar Fpeak_;
 
-    //- visit(patchi, i, settling flux) at every face that carries one:
-    //  internal faces (patchi -1) not parallel to gravity, coupled patches
-    template<class Visit>
-    void visitFaces
-    (
-        const volScalarField& C,
-        const surfaceScalarField& gDotSf,
-        Visit&& visit
-    ) const;
-
 public:
 
     kynchSettlingFlux(const proppantClosures& closures, const label nTable = 4001);
@@ -84,16 +74,10 @@ public:
     //- Largest characteristic speed |F'(C)| on [0, Ccp] [m/s], for Courant
     scalar maxWaveSpeed() const;
 
-    //- Settling particle flux through the faces [m3/s along Sf], given
-    //  gDotSf = (g/|g| & Sf) * aperture_f / meshThickness
-    tmp<surfaceScalarField> faceFlux
-    (
-        const volScalarField& C,
-        const surfaceScalarField& gDotSf
-    ) const;
-
-    //- The same flux added to flux and, unless null, to otherFlux (the
-    //  concentration update's scheme and upwind fluxes), in place
+    //- Add the settling particle flux through the faces [m3/s along Sf],
+    //  given gDotSf = (g/|g| & Sf) * aperture_f / meshThickness, to flux
+    //  and, unless null, to otherFlux (the concentration update's scheme and
+    //  upwind fluxes), in place
     void addFaceFlux
     (
         const volScalarField& C,
