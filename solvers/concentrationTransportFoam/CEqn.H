@@ -63,15 +63,18 @@
         (
             "0", phiS.dimensions()*transported[i].dimensions(), Zero
         );
-        const IOobject io
-        (
-            "phiC." + transported[i].name(), runTime.timeName(), mesh,
-            IOobject::NO_READ, IOobject::NO_WRITE, false
-        );
-        phiC.set(i, new surfaceScalarField(io, mesh, zeroFlux));
+        auto io = [&](const word& name)
+        {
+            return IOobject
+            (
+                name + '.' + transported[i].name(), runTime.timeName(), mesh,
+                IOobject::NO_READ, IOobject::NO_WRITE, false
+            );
+        };
+        phiC.set(i, new surfaceScalarField(io("phiC"), mesh, zeroFlux));
         if (bounded)
         {
-            phiLow.set(i, new surfaceScalarField(io, mesh, zeroFlux));
+            phiLow.set(i, new surfaceScalarField(io("phiLow"), mesh, zeroFlux));
         }
     }
     auto residuals = [&](const scalar weight)
