@@ -78,3 +78,21 @@ def test_parallel_benchmark_reports_speedups_imbalance_and_a_cost_model():
     mppic = r["methods"]["mppic"]["rows"][0]["parallel"]
     assert 1 <= mppic["imbalance_mean"] <= mppic["imbalance_max"] <= 2
     assert r["methods"]["mppic"]["cost_model"]["s_per_parcel_step"] > 0
+
+
+def test_rebalance_benchmark_compares_a_drifting_split_with_and_without_re_splits():
+    r = run_json(
+        "rebalance_gain.py", "--end-time", "0.4", "--write-interval", "0.1", "--cells", "40", "10"
+    )
+    rows = {row["case"]: row for row in r["rows"]}
+    assert set(rows) == {"strips1", "strips1-rebalanced", "strips10"}
+    # rebalancing off never stops; every run holds about the same parcels (the same
+    # injection; another sample of where they go, and of the few that escape)
+    assert rows["strips1"]["rebalanced_at"] == []
+    held = [row["parcels"] for row in rows.values()]
+    assert min(held) > 0 and max(held) <= 1.02 * min(held), held
+    # one strip a rank: the inlet rank carries the parcels, so the load is uneven
+    assert max(rows["strips1"]["load_imbalance"]) > 1.1
+    assert r["ratio_strips1_over_rebalanced"] == pytest.approx(
+        rows["strips1"]["wall_s"] / rows["strips1-rebalanced"]["wall_s"], rel=1e-12
+    )

@@ -377,3 +377,104 @@ def test_redistribute_par_resplits_strips_by_a_weight_field(tmp_path, toolchain)
     # weight unchanged (each cell once)
     assert sum(weight) == pytest.approx(3 * 1250 + 1250)
     assert abs(weight[0] - weight[1]) <= 75
+
+
+def _one_strip_a_rank(case_dir):
+    """One strip a rank: the parcels enter on rank 0's side and the load drifts."""
+    path = case_dir / "system" / "decomposeParDict"
+    path.write_text(re.sub(r"stripsPerRank\s+\d+;", "stripsPerRank   1;", path.read_text()))
+
+
+def _cells_per_rank(log):
+    return [int(n) for n in re.findall(r"Number of cells = (\d+)", log.read_text())]
+
+
+def test_a_drifting_parcel_load_is_re_split_and_the_run_goes_on(tmp_path, toolchain, capsys):
+    """The solver stops at a written time once the load imbalance of the last write
+    interval passes rebalanceImbalance; Allrun reconstructs, decomposes again with the
+    cells weighted by their parcels and goes on from there, into the same log. Against the
+    same case with rebalancing off (rebalanceImbalance = the rank count): the same parcels
+    injected and held, the balance joined across the re-splits at the written digits,
+    every written time reconstructed on the original mesh, the interval after the re-split
+    more even than the one that stopped the run, and the summary says where."""
+    from foamlib import FoamFieldFile
+
+    from harness.results.fields import read_parcel_load
+
+    dirs = {}
+    for name, threshold in (("rebalanced", 1.15), ("kept", 2.0)):
+        case = paper_case(1000)
+        for key, value in (
+            ("endTime", 1.0),
+            ("writeInterval", 0.25),
+            ("numberOfSubdomains", 2),
+            ("rebalanceImbalance", threshold),
+        ):
+            case.set(key, value)
+        dirs[name] = render_case(case, "mppic", tmp_path / name)
+        _one_strip_a_rank(dirs[name])
+    kept = run_case(dirs["kept"], watchdog=120)
+    assert kept.ok, kept.message + "\n".join(kept.log_tail)
+    assert main(["run", "--case-dir", str(dirs["rebalanced"]), "--quiet"]) == 0
+    summary = capsys.readouterr().out
+    case_dir = dirs["rebalanced"]
+
+    load_rows = read_parcel_load(case_dir)
+    stops = load_rows[load_rows["rebalance"] > 0]
+    assert len(stops) >= 1, load_rows
+    first = stops.index[0]
+    assert load_rows["loadImbalance"][first] > 1.15
+    assert load_rows["loadImbalance"][first + 1] < load_rows["loadImbalance"][first], load_rows
+    never = read_parcel_load(dirs["kept"])
+    assert (never["rebalance"] == 0).all() and never["loadImbalance"].max() > 1.15
+    at = ", ".join(f"{t:g}" for t in stops["time"])
+    assert f"re-split by load at {at} s" in summary, summary
+    # the re-split moved cells to the rank without the inlet, each cell once
+    assert _cells_per_rank(case_dir / "log.decomposePar") == [1250, 1250]
+    resplit = _cells_per_rank(case_dir / "log.decomposePar.1")
+    assert sum(resplit) == 2500 and resplit[0] < 1250, resplit
+    log = (case_dir / "log.fracturePICFoam").read_text()
+    assert log.count("Starting time loop") == len(stops) + 1
+    seeds = re.findall(r"Random seed of the cloud: (\d+)", log)
+    assert len(set(seeds)) == len(seeds), seeds  # each part draws its own numbers
+    assert not (case_dir / "rebalanceRequest").exists()
+
+    b, k = read_balance(case_dir), read_balance(dirs["kept"])
+    assert np.allclose(np.diff(b["time"]), 5e-3) and b["time"].iloc[-1] == pytest.approx(1.0)
+    for column in ("massInjected", "nParcels"):
+        assert b[column].iloc[-1] == pytest.approx(k[column].iloc[-1], rel=1e-9), column
+    injected = float(b["massInjected"].iloc[-1])
+    assert injected > 0 and b["balanceError"].abs().max() <= 1e-10 * injected
+    # every written time in the serial case, on blockMesh's cell order
+    owner = "constant/polyMesh/owner"
+    assert (case_dir / owner).read_bytes() == (dirs["kept"] / owner).read_bytes()
+    for t in ("0.25", "0.5", "0.75", "1"):
+        alpha = np.asarray(FoamFieldFile(case_dir / t / "alphaP").internal_field, dtype=float)
+        assert alpha.shape == (2500,), t
+    kept_alpha = np.asarray(FoamFieldFile(dirs["kept"] / "1" / "alphaP").internal_field)
+    alpha = np.asarray(FoamFieldFile(case_dir / "1" / "alphaP").internal_field)
+    # another sample of the same injection, on the same cells: the bank in the same place
+    assert np.abs(alpha - kept_alpha).sum() <= 0.1 * np.abs(kept_alpha).sum()
+
+
+def test_the_balance_files_of_a_run_that_went_on_are_joined(tmp_path):
+    """A run that went on from written times (a re-split) starts a balance file at each:
+    they are read as one series in time order, each up to the next one's start (its later
+    rows were superseded), and files whose columns differ are refused by name."""
+    folder = tmp_path / "postProcessing" / "proppantBalance"
+    header = "# units\n# time massInSlot nParcels\n"
+    rows = {
+        "0": [(0.1, 1.0, 10), (0.2, 2.0, 20), (0.3, 3.0, 30)],  # 0.3: superseded by 0.2/
+        "0.2": [(0.3, 3.5, 35), (0.4, 4.0, 40)],
+        "0.4": [],  # stopped before its first row
+    }
+    for start, lines in rows.items():
+        (folder / start).mkdir(parents=True)
+        body = "".join(f"{t} {m} {n}\n" for t, m, n in lines)
+        (folder / start / "proppantBalance.dat").write_text(header + body)
+    b = read_balance(tmp_path)
+    assert b["time"].tolist() == [0.1, 0.2, 0.3, 0.4]
+    assert b["massInSlot"].tolist() == [1.0, 2.0, 3.5, 4.0]
+    (folder / "0.4" / "proppantBalance.dat").write_text("# units\n# time massInSlot\n")
+    with pytest.raises(HarnessError, match=r"0\.4/proppantBalance\.dat: columns"):
+        read_balance(tmp_path)

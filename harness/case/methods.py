@@ -12,6 +12,10 @@ from ..errors import HarnessError
 #: BALANCE_DIR/<start time>/BALANCE_FILE.
 BALANCE_DIR = "postProcessing/proppantBalance"
 BALANCE_FILE = "proppantBalance.dat"
+#: fracturePICFoam's load imbalance at each written time of a parallel run (and whether it
+#: stopped there to be re-split): PARCEL_LOAD_DIR/<start time>/PARCEL_LOAD_FILE.
+PARCEL_LOAD_DIR = "postProcessing/parcelLoad"
+PARCEL_LOAD_FILE = "parcelLoad.dat"
 
 
 @dataclass(frozen=True)

@@ -463,6 +463,35 @@ PARAMETERS: dict[str, Spec] = _specs(
         0,
         1_000_000,
     ),
+    Spec(
+        "rebalanceImbalance",
+        1.2,
+        "",
+        "on several MPI ranks, the load imbalance (the busiest rank's cells + "
+        "rebalanceParcelWeight x parcels, summed over the steps of a write interval, over "
+        "the mean rank's) above which the solver stops at that written time so that Allrun "
+        "re-splits the case with each cell weighted by its parcels and goes on from there; "
+        "the imbalance cannot exceed the number of ranks, so a value at or above it never "
+        "rebalances",
+        "mppic",
+        1.01,
+        1024.0,
+        optional=True,
+        written_when_set=True,
+    ),
+    Spec(
+        "rebalanceParcelWeight",
+        1.0,
+        "",
+        "the cost of one parcel against one cell in the load that rebalancing evens out "
+        "(cell weight 1 + this x the parcels in it; measured on the paper case at Re 1000: "
+        "7.9 us per parcel-step in the cloud stages, 7.9 us per cell-step in the fluid)",
+        "mppic",
+        0.0,
+        1000.0,
+        optional=True,
+        written_when_set=True,
+    ),
     # time and numerics
     Spec("endTime", 4.0, "s", "simulated time", "numerics", 1e-6, 1e6),
     Spec("deltaT", 5e-3, "s", "time step", "numerics", 1e-8, 10.0),

@@ -16,7 +16,15 @@ from ..case.ports import injected_concentration, injects_proppant, inlets_from_p
 from ..errors import HarnessError
 from . import classes as proppant_classes
 from . import metrics
-from .fields import Grid, parameters, read_balance, read_field, read_grid, time_names
+from .fields import (
+    Grid,
+    parameters,
+    read_balance,
+    read_field,
+    read_grid,
+    read_parcel_load,
+    time_names,
+)
 
 
 @dataclass
@@ -33,6 +41,8 @@ class CaseData:
     fractions: dict[str, np.ndarray] = field(default_factory=dict)  # time name -> (ny, nx)
     aperture: np.ndarray | float = 0.0  # w per cell [m]; constant in time
     balance: pd.DataFrame | None = None
+    #: a parallel MP-PIC run's load imbalance at each written time (fields.read_parcel_load)
+    load: pd.DataFrame | None = None
     #: proppant classes (results/classes.py): class name -> time name -> (ny, nx)
     class_fractions: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
 
@@ -68,9 +78,11 @@ class CaseData:
         return int(self.params.get("numberOfSubdomains", 1))
 
     @property
-    def parcel_imbalance(self) -> dict[str, float] | None:
+    def parcel_imbalance(self) -> dict[str, Any] | None:
         """The busiest rank's parcels over the mean per rank, averaged over the steps with
-        parcels and at its worst (1: balanced); None for a serial or parcel-free run."""
+        parcels and at its worst (1: balanced); with the solver's load imbalance of each
+        write interval (`load`) and the times it stopped to be re-split (`rebalanced_at`);
+        None for a serial or parcel-free run."""
         column, total = self.method.balance.rank_parcels, self.method.balance.parcels
         b = self.balance
         if self.ranks < 2 or column is None or total is None or b is None or column not in b:
@@ -79,7 +91,12 @@ class CaseData:
         if held.empty:
             return None
         ratio = held[column] * self.ranks / held[total]
-        return {"mean": float(ratio.mean()), "max": float(ratio.max())}
+        found: dict[str, Any] = {"mean": float(ratio.mean()), "max": float(ratio.max())}
+        if self.load is not None and not self.load.empty:
+            stops = self.load[self.load["rebalance"] > 0]
+            found["load"] = [float(x) for x in self.load["loadImbalance"]]
+            found["rebalanced_at"] = [float(x) for x in stops["time"]]
+        return found
 
     def require_grid(self) -> Grid:
         if self.grid is None:
@@ -147,6 +164,10 @@ def load(
         data.balance = read_balance(case_dir)
     except HarnessError:
         data.balance = None
+    try:
+        data.load = read_parcel_load(case_dir)
+    except HarnessError:
+        data.load = None
     missing = _missing_proppant(data)
     if missing:
         data.status, data.message, data.fractions = "failed", missing, {}

@@ -7,6 +7,7 @@ for a single hex block: cell = ix + nx * iy.
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -16,7 +17,7 @@ import numpy as np
 import pandas as pd
 from foamlib import FoamCase, FoamFieldFile, FoamFile
 
-from ..case.methods import BALANCE_DIR, BALANCE_FILE
+from ..case.methods import BALANCE_DIR, BALANCE_FILE, PARCEL_LOAD_DIR, PARCEL_LOAD_FILE
 from ..errors import HarnessError
 
 
@@ -106,27 +107,53 @@ def _check_complete(path: Path) -> None:
 
 def read_balance(case_dir: Path) -> pd.DataFrame:
     """The solver's proppant balance, one row per step, columns by the names in its header
-    (the case's Method.balance says which is which)."""
+    (the case's Method.balance says which is which). A run that went on from a written
+    time (a rebalanced parallel run) starts another file there: the files are joined, each
+    up to the next one's start."""
+    return read_time_series(case_dir, BALANCE_DIR, BALANCE_FILE, "proppant balance")
+
+
+def read_parcel_load(case_dir: Path) -> pd.DataFrame | None:
+    """A parallel MP-PIC run's load imbalance at each written time and whether it stopped
+    there to be re-split (fracturePICFoam's parcelLoadBalance); None where none was written
+    (a serial run, the concentration method)."""
+    if not (Path(case_dir) / PARCEL_LOAD_DIR).is_dir():
+        return None
+    return read_time_series(case_dir, PARCEL_LOAD_DIR, PARCEL_LOAD_FILE, "parcel load")
+
+
+def read_time_series(case_dir: Path, folder: str, name: str, what: str) -> pd.DataFrame:
+    """postProcessing/<folder>/<start time>/<name>: '# time ...' header, one row a line;
+    the files of a run that went on from written times joined in time order, each up to
+    the start of the next (its later rows were superseded)."""
     written = sorted(
-        (Path(case_dir) / BALANCE_DIR).glob(f"*/{BALANCE_FILE}"), key=lambda p: float(p.parent.name)
+        (Path(case_dir) / folder).glob(f"*/{name}"), key=lambda p: float(p.parent.name)
     )
     if not written:
-        raise HarnessError(
-            f"no proppant balance written in {case_dir} ({BALANCE_DIR}/<start time>/{BALANCE_FILE})"
-        )
-    path = written[-1]  # the run's own start time
-    header: list[str] = []
-    with open(path) as fh:
-        for line in fh:
-            if not line.startswith("#"):
-                break
-            header = line[1:].split()
-    if not header or header[0] != "time":
-        raise HarnessError(f"{path}: no column header ('# time ...') found")
-    values = np.loadtxt(path, comments="#", ndmin=2)
-    if values.size and values.shape[1] != len(header):
-        raise HarnessError(f"{path}: {values.shape[1]} columns, the header names {len(header)}")
-    return pd.DataFrame(values.reshape(-1, len(header)), columns=header)
+        raise HarnessError(f"no {what} written in {case_dir} ({folder}/<start time>/{name})")
+    frames, header0 = [], None
+    for i, path in enumerate(written):
+        header: list[str] = []
+        with open(path) as fh:
+            for line in fh:
+                if not line.startswith("#"):
+                    break
+                header = line[1:].split()
+        if not header or header[0] != "time":
+            raise HarnessError(f"{path}: no column header ('# time ...') found")
+        if header0 is not None and header != header0:
+            raise HarnessError(f"{path}: columns {header} differ from {written[0]}'s {header0}")
+        header0 = header
+        with warnings.catch_warnings():  # a run stopped before its first row: no rows
+            warnings.simplefilter("ignore", UserWarning)
+            values = np.loadtxt(path, comments="#", ndmin=2)
+        if values.size and values.shape[1] != len(header):
+            raise HarnessError(f"{path}: {values.shape[1]} columns, the header names {len(header)}")
+        frame = pd.DataFrame(values.reshape(-1, len(header)), columns=header)
+        if i + 1 < len(written):
+            frame = frame[frame["time"] <= float(written[i + 1].parent.name) * (1 + 1e-12)]
+        frames.append(frame)
+    return pd.concat(frames, ignore_index=True)
 
 
 @dataclass

@@ -16,7 +16,7 @@ from contextlib import contextmanager, nullcontext
 from contextvars import ContextVar
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TypeVar
+from typing import Any, TypeVar
 
 import numpy as np
 import pandas as pd
@@ -53,7 +53,7 @@ class MethodSummary:
     final: pd.Series | None = None
     parcels: int | None = None
     ranks: int = 1
-    imbalance: dict[str, float] | None = None
+    imbalance: dict[str, Any] | None = None
 
     @property
     def ok(self) -> bool:
@@ -85,13 +85,21 @@ class MethodSummary:
             if self.imbalance:
                 out.append(
                     f"  parcel load: busiest rank / mean {self.imbalance['mean']:.2f} over the "
-                    f"run (worst step {self.imbalance['max']:.2f})"
+                    f"run (worst step {self.imbalance['max']:.2f})" + _rebalances(self.imbalance)
                 )
         for r in runs:
             if not r.ok:
                 out.append("  " + r.message)
                 out.extend("  | " + line for line in r.log_tail)
         return out
+
+
+def _rebalances(imbalance: dict[str, Any]) -> str:
+    """', re-split at 1.5 and 3 s' when the run stopped to be rebalanced."""
+    times = imbalance.get("rebalanced_at") or []
+    if not times:
+        return ""
+    return "; re-split by load at " + ", ".join(f"{t:g}" for t in times) + " s"
 
 
 @dataclass

@@ -50,10 +50,16 @@ basicKinematicMPPICCloud kinematicCloud
 
 // The injection positions come from the cloud's random numbers: seed 0 is
 // OpenFOAM's own default (each processor seeds with its number).
-kinematicCloud.rndGen().reset
-(
-    controls.randomSeed()*Pstream::nProcs() + Pstream::myProcNo()
-);
+// A run that goes on from a written time (Allrun's rebalancing) mixes that
+// step's index in: its injections do not repeat the first run's numbers.
+label seed = controls.randomSeed()*Pstream::nProcs() + Pstream::myProcNo();
+if (runTime.timeIndex() > 0)
+{
+    const uint64_t mixed =
+        uint64_t(seed) ^ (uint64_t(runTime.timeIndex())*2654435761u);
+    seed = label(mixed & 0x7fffffff);
+}
+kinematicCloud.rndGen().reset(seed);
 Info<< "Random seed of the cloud: " << kinematicCloud.rndGen().seed()
     << " (randomSeed " << controls.randomSeed() << ")" << nl << endl;
 

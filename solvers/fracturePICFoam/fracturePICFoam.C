@@ -36,7 +36,13 @@ Description
 
     Random numbers: the cloud's generator is reseeded with
     randomSeed*nProcs + processor (caseParameters randomSeed; 0 = OpenFOAM's
-    default).
+    default); a run that goes on from a written time mixes that time's step
+    index in, so that its injections do not repeat the first run's.
+
+    Load balance (parcelLoadBalance): on several ranks, a run whose load
+    (cells and parcels) has drifted between the ranks stops at a written
+    time and leaves parcelLoad and rebalanceRequest, for Allrun to re-split
+    the case by that load and go on.
 
     The proppant balance (mass in the slot, injected, escaped through the
     escapedMass cloud function's patches, their balance) is written every
@@ -61,6 +67,7 @@ Description
 #include "particleFractionField.H"
 #include "EscapedMass.H"
 #include "injectionRateCheck.H"
+#include "parcelLoadBalance.H"
 
 int main(int argc, char *argv[])
 {
@@ -77,6 +84,17 @@ int main(int argc, char *argv[])
 
     #include "createFields.H"
     #include "createBalance.H"
+
+    parcelLoadBalance loadBalance(mesh, caseParameters);
+    auto parcelsPerCell = [&]()
+    {
+        labelField n(mesh.nCells(), 0);
+        for (const auto& p : kinematicCloud)
+        {
+            ++n[p.cell()];
+        }
+        return n;
+    };
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -95,6 +113,7 @@ int main(int argc, char *argv[])
             addProfiling(projecting, "fracturePIC::projection");
             projection.apply(kinematicCloud);
         }
+        loadBalance.sample(kinematicCloud.size());
         {
             addProfiling(averaging, "fracturePIC::particleFraction");
             particleFraction.update();
@@ -125,6 +144,10 @@ int main(int argc, char *argv[])
         }
 
         runTime.write();
+
+        // A parallel run whose parcel load drifted stops at a written time
+        // for Allrun to re-split it (parcelLoadBalance.H)
+        loadBalance.stopToRebalance(runTime, parcelsPerCell);
 
         runTime.printExecutionTime(Info);
     }

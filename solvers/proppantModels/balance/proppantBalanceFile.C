@@ -6,9 +6,10 @@
 #include "proppantBalanceFile.H"
 #include "OSspecific.H"
 
-Foam::autoPtr<Foam::OFstream> Foam::proppantBalanceFile
+Foam::autoPtr<Foam::OFstream> Foam::postProcessingFile
 (
     const Time& runTime,
+    const word& name,
     const wordList& columns,
     const string& units
 )
@@ -20,10 +21,10 @@ Foam::autoPtr<Foam::OFstream> Foam::proppantBalanceFile
     }
     const fileName dir
     (
-        runTime.globalPath()/"postProcessing"/"proppantBalance"/runTime.timeName()
+        runTime.globalPath()/"postProcessing"/name/runTime.timeName()
     );
     mkDir(dir);
-    file.reset(new OFstream(dir/"proppantBalance.dat"));
+    file.reset(new OFstream(dir/(name + ".dat")));
     file() << "# " << units.c_str() << nl << "#";
     for (const word& c : columns)
     {
@@ -32,6 +33,17 @@ Foam::autoPtr<Foam::OFstream> Foam::proppantBalanceFile
     file() << nl;
     file().precision(12);
     return file;
+}
+
+
+Foam::autoPtr<Foam::OFstream> Foam::proppantBalanceFile
+(
+    const Time& runTime,
+    const wordList& columns,
+    const string& units
+)
+{
+    return postProcessingFile(runTime, "proppantBalance", columns, units);
 }
 
 

@@ -6,7 +6,8 @@ Description
     The proppant balance file both solvers write every step:
     postProcessing/proppantBalance/<startTime>/proppantBalance.dat, with the
     given header lines (each prefixed "# "). Only the master opens it; the
-    other ranks get an empty pointer.
+    other ranks get an empty pointer. postProcessingFile opens any other
+    such file (fracturePICFoam's parcel load).
 
 \*---------------------------------------------------------------------------*/
 
@@ -19,6 +20,17 @@ Description
 namespace Foam
 {
 
+//- postProcessing/<name>/<startTime>/<name>.dat with the header lines,
+//  on the master (an empty pointer on the other ranks)
+autoPtr<OFstream> postProcessingFile
+(
+    const Time& runTime,
+    const word& name,
+    const wordList& columns,
+    const string& units
+);
+
+//- The proppant balance file: postProcessingFile "proppantBalance"
 autoPtr<OFstream> proppantBalanceFile
 (
     const Time& runTime,
