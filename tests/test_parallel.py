@@ -478,3 +478,65 @@ def test_the_balance_files_of_a_run_that_went_on_are_joined(tmp_path):
     (folder / "0.4" / "proppantBalance.dat").write_text("# units\n# time massInSlot\n")
     with pytest.raises(HarnessError, match=r"0\.4/proppantBalance\.dat: columns"):
         read_balance(tmp_path)
+
+
+SHUT_IN_AT_A_WRITE = """
+[parameters]
+endTime = 1.75
+writeInterval = 0.75
+numberOfSubdomains = 2
+rebalanceImbalance = 1.01
+
+[[ports]]
+name = "lower"
+wall = "left"
+kind = "inlet"
+start = 0.03
+end = 0.08
+flow = 1.5e-4
+
+[[ports]]
+name = "outlet"
+wall = "right"
+kind = "outlet"
+start = 0.2
+end = 0.25
+
+[[stages]]
+name = "slurry"
+start = 0.0
+concentration = 0.1
+
+[[stages]]
+name = "shut-in"
+start = 1.5
+rate = 0.0
+"""
+
+
+def test_a_re_split_on_a_schedule_step_goes_on(tmp_path, toolchain):
+    """Re-split at 1.5 s, where the shut-in starts: the run wrote that time at
+    1.49999999999999 s (300 steps of 5 ms), on the flowing side of the step, and goes on
+    at 1.5 s, where the port is shut. The start-up check of the injection rates compares
+    the port's rate with its boundary condition evaluated at that time (it read the
+    written value of the flowing side and stopped the run: 0 m^3/s injected against
+    1e-10 m^3/s carried)."""
+    from foamlib import FoamFile
+
+    from harness.case.case import load_case
+
+    path = tmp_path / "shut-in.toml"
+    path.write_text(SHUT_IN_AT_A_WRITE)
+    case_dir = render_case(load_case(path), "mppic", tmp_path / "run")
+    result = run_case(case_dir, watchdog=120)
+    assert result.ok, result.message + "\n".join(result.log_tail)
+    data = load(case_dir)
+    assert 1.5 in data.parcel_imbalance["rebalanced_at"], data.parcel_imbalance
+    written = FoamFile(case_dir / "1.5" / "uniform" / "time")["value"]
+    assert written < 1.5  # the premise: the written time lies before the step
+    b = data.balance
+    injected = float(b["massInjected"].iloc[-1])
+    assert injected > 0 and abs(float(b["balanceError"].iloc[-1])) <= 1e-10 * injected
+    # nothing injected after the shut-in
+    after = b[b["time"] > 1.5 + 1e-9]
+    assert (after["massInjected"] == b["massInjected"][b["time"] <= 1.5].iloc[-1]).all()

@@ -63,10 +63,16 @@ void checkInjectionRates
         {
             continue;  // the injection model itself reports the missing patch
         }
-        // The gap's flow: the mesh flux times w/aperture (slotAperture)
+        // The gap's flow: the mesh flux times w/aperture (slotAperture), of
+        // the boundary condition evaluated now. The value read with a
+        // written time is that of the time the run wrote (a time that went
+        // on: a re-split), which at a schedule's step can lie on the other
+        // side of it (6 - 2e-14 s against 6 s).
+        tmp<fvPatchVectorField> inlet(U.boundaryField()[patchi].clone());
+        inlet.ref().evaluate();
         const scalar flow = -gSum
         (
-            (U.boundaryField()[patchi] & mesh.Sf().boundaryField()[patchi])
+            (inlet() & mesh.Sf().boundaryField()[patchi])
            *slotAperture::New(mesh).ratioFace().boundaryField()[patchi]
         );
 
