@@ -394,7 +394,8 @@ def test_a_drifting_parcel_load_is_re_split_and_the_run_goes_on(tmp_path, toolch
     interval passes rebalanceImbalance; Allrun reconstructs, decomposes again with the
     cells weighted by their parcels and goes on from there, into the same log. Against the
     same case with rebalancing off (rebalanceImbalance = the rank count): the same parcels
-    injected and held, the balance joined across the re-splits at the written digits,
+    injected and held (to the injection's random rounding), the balance joined across the
+    re-splits and closed at the written digits,
     every written time reconstructed on the original mesh, the interval after the re-split
     more even than the one that stopped the run, and the summary says where."""
     from foamlib import FoamFieldFile
@@ -405,6 +406,7 @@ def test_a_drifting_parcel_load_is_re_split_and_the_run_goes_on(tmp_path, toolch
     for name, threshold in (("rebalanced", 1.15), ("kept", 2.0)):
         case = paper_case(1000)
         for key, value in (
+            ("cellsX", 50),  # 2 cm columns: half the paper mesh's cells and parcels
             ("endTime", 1.0),
             ("writeInterval", 0.25),
             ("numberOfSubdomains", 2),
@@ -430,9 +432,9 @@ def test_a_drifting_parcel_load_is_re_split_and_the_run_goes_on(tmp_path, toolch
     at = ", ".join(f"{t:g}" for t in stops["time"])
     assert f"re-split by load at {at} s" in summary, summary
     # the re-split moved cells to the rank without the inlet, each cell once
-    assert _cells_per_rank(case_dir / "log.decomposePar") == [1250, 1250]
+    assert _cells_per_rank(case_dir / "log.decomposePar") == [625, 625]
     resplit = _cells_per_rank(case_dir / "log.decomposePar.1")
-    assert sum(resplit) == 2500 and resplit[0] < 1250, resplit
+    assert sum(resplit) == 1250 and resplit[0] < 625, resplit
     log = (case_dir / "log.fracturePICFoam").read_text()
     assert log.count("Starting time loop") == len(stops) + 1
     seeds = re.findall(r"Random seed of the cloud: (\d+)", log)
@@ -441,16 +443,21 @@ def test_a_drifting_parcel_load_is_re_split_and_the_run_goes_on(tmp_path, toolch
 
     b, k = read_balance(case_dir), read_balance(dirs["kept"])
     assert np.allclose(np.diff(b["time"]), 5e-3) and b["time"].iloc[-1] == pytest.approx(1.0)
+    # the same injection rate (a part that goes on draws its own random rounding of a
+    # step's fractional parcel: 12.5 a step here), and no parcel lost at a re-split: the
+    # balance closes at the written digits
     for column in ("massInjected", "nParcels"):
-        assert b[column].iloc[-1] == pytest.approx(k[column].iloc[-1], rel=1e-9), column
+        assert b[column].iloc[-1] == pytest.approx(k[column].iloc[-1], rel=0.01), column
+    # (d, nParticle and rho are read back with their 10 written digits: a parcel is 2e-4
+    # of the mass here)
     injected = float(b["massInjected"].iloc[-1])
-    assert injected > 0 and b["balanceError"].abs().max() <= 1e-10 * injected
+    assert injected > 0 and b["balanceError"].abs().max() <= 1e-9 * injected
     # every written time in the serial case, on blockMesh's cell order
     owner = "constant/polyMesh/owner"
     assert (case_dir / owner).read_bytes() == (dirs["kept"] / owner).read_bytes()
     for t in ("0.25", "0.5", "0.75", "1"):
         alpha = np.asarray(FoamFieldFile(case_dir / t / "alphaP").internal_field, dtype=float)
-        assert alpha.shape == (2500,), t
+        assert alpha.shape == (1250,), t
     kept_alpha = np.asarray(FoamFieldFile(dirs["kept"] / "1" / "alphaP").internal_field)
     alpha = np.asarray(FoamFieldFile(case_dir / "1" / "alphaP").internal_field)
     # another sample of the same injection, on the same cells: the bank in the same place
@@ -482,7 +489,8 @@ def test_the_balance_files_of_a_run_that_went_on_are_joined(tmp_path):
 
 SHUT_IN_AT_A_WRITE = """
 [parameters]
-endTime = 1.75
+cellsX = 50
+endTime = 1.6
 writeInterval = 0.75
 numberOfSubdomains = 2
 rebalanceImbalance = 1.01
@@ -536,7 +544,7 @@ def test_a_re_split_on_a_schedule_step_goes_on(tmp_path, toolchain):
     assert written < 1.5  # the premise: the written time lies before the step
     b = data.balance
     injected = float(b["massInjected"].iloc[-1])
-    assert injected > 0 and abs(float(b["balanceError"].iloc[-1])) <= 1e-10 * injected
+    assert injected > 0 and abs(float(b["balanceError"].iloc[-1])) <= 1e-9 * injected
     # nothing injected after the shut-in
     after = b[b["time"] > 1.5 + 1e-9]
     assert (after["massInjected"] == b["massInjected"][b["time"] <= 1.5].iloc[-1]).all()
