@@ -95,7 +95,7 @@ class MethodSummary:
 
 
 def _rebalances(imbalance: dict[str, Any]) -> str:
-    """', re-split at 1.5 and 3 s' when the run stopped to be rebalanced."""
+    """'; re-split by load at 1.5, 3 s' when the run stopped to be re-split, else ''."""
     times = imbalance.get("rebalanced_at") or []
     if not times:
         return ""
