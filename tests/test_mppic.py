@@ -1,6 +1,7 @@
 """The MP-PIC solver (fracturePICFoam) against its verification checks on coarse, short
 cases, the wall-damping closure, and the packing guard on the paper case."""
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -129,6 +130,19 @@ def test_parcel_basis_follows_parcels_per_cell(paper_mass):
     assert n_parcels + escaped == pytest.approx(
         0.2 * 0.25 * 0.005 / (grid.dx * grid.dy * 0.005) * 10 * t, rel=5e-3
     )
+
+
+def test_the_cloud_summary_is_printed_at_written_times_only(paper_mass):
+    # slotCloud.H: the stock summary (its sums over every parcel and twenty reductions) once
+    # per written time, not per step; at the end it holds the balance file's parcels.
+    case_dir = Path(paper_mass.case_dir)
+    log = (case_dir / "log.fracturePICFoam").read_text()
+    counts = [int(n) for n in re.findall(r"Current number of parcels\s*=\s*(\d+)", log)]
+    written = [t for t in time_names(case_dir) if float(t) > 0]
+    assert len(written) >= 2
+    assert len(counts) == len(written)
+    assert len(re.findall(r"^Time = ", log, re.M)) > 10 * len(counts)
+    assert counts[-1] == int(read_balance(case_dir).iloc[-1]["nParcels"]) > 0
 
 
 def test_packing_guard_keeps_cells_near_close_packing(paper_mass):

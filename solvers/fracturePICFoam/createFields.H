@@ -43,7 +43,8 @@ if (!slot.uniform())
 }
 
 Info<< "Constructing kinematicCloud" << endl;
-basicKinematicMPPICCloud kinematicCloud
+// OpenFOAM's MPPIC cloud, its summary printed at written times (slotCloud.H)
+slotCloud kinematicCloud
 (
     "kinematicCloud", fluid.rho(), fluid.U(), fluid.mu(), controls.g()
 );

@@ -20,7 +20,8 @@ Description
     Parcels: OpenFOAM's MPPIC cloud with the forces of
     kinematicCloudProperties (Wen-Yu drag, gravity with buoyancy, pressure
     gradient, and ours from libproppantParcels: particle stress, packing
-    barrier, wall damping), rebound walls, escape through the outlet.
+    barrier, wall damping), rebound walls, escape through the outlet; its
+    summary in the log at written times only (slotCloud.H).
 
     Particle fraction (particleFractionField, libproppantParcels): after the
     parcels moved and the packing projection, the volume average of the
@@ -56,7 +57,7 @@ Description
 
 #include "fvCFD.H"
 #include "pimpleControl.H"
-#include "basicKinematicMPPICCloud.H"
+#include "slotCloud.H"
 #include "proppantClosures.H"
 #include "caseParameterChecks.H"
 #include "proppantBalanceFile.H"
