@@ -96,3 +96,21 @@ def test_rebalance_benchmark_compares_a_drifting_split_with_and_without_re_split
     assert r["ratio_strips1_over_rebalanced"] == pytest.approx(
         rows["strips1"]["wall_s"] / rows["strips1-rebalanced"]["wall_s"], rel=1e-12
     )
+
+
+def test_parcel_cost_benchmark_divides_the_stages_by_the_parcel_steps():
+    r = run_json(
+        "parcel_cost.py", "--cells", "40", "16", "--end-time", "0.5", "--parcels-per-cell", "5"
+    )
+    # the laboratory slot's three ports inject Q ppc / V_cell parcels a second (none leave
+    # in 0.5 s): 3 x 1.26167e-4 m3/s, 5 parcels a cell of 1.219/40 x 0.3048/16 x 0.00762 m
+    rate = 3 * 1.26167e-4 * 5 / (1.219 / 40 * 0.3048 / 16 * 0.00762)
+    assert r["steps"] == 100
+    assert r["max_parcels"] == pytest.approx(rate * 0.5, rel=0.02)
+    assert r["mean_parcels"] == pytest.approx(r["parcel_steps"] / r["steps"], rel=1e-12)
+    assert r["s_per_parcel_step"] == pytest.approx(r["loop_s"] / r["parcel_steps"], rel=1e-12)
+    stages = r["stage_s_per_parcel_step"]
+    assert set(stages) == {"cloud", "projection", "particleFraction", "fluid", "balance"}
+    assert all(v > 0 for v in stages.values())
+    # the stages are the time loop's work (the rest: the write check and the log)
+    assert 0.8 < sum(stages.values()) / r["s_per_parcel_step"] <= 1.0
