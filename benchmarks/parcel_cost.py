@@ -24,6 +24,7 @@ from foamlib import FoamFile
 
 from harness.case.case import load_case
 from harness.case.render import render_case
+from harness.errors import HarnessError
 from harness.results.fields import read_balance
 from harness.run.runner import run_case
 
@@ -75,13 +76,17 @@ def main() -> int:
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
 
-    case = load_case(args.case)
-    case.set("endTime", args.end_time)
-    case.set("writeInterval", args.end_time)
-    case.set("parcelsPerCell", args.parcels_per_cell)
-    if args.cells:
-        case.set("cellsX", args.cells[0])
-        case.set("cellsY", args.cells[1])
+    try:
+        case = load_case(args.case)
+        case.set("endTime", args.end_time)
+        case.set("writeInterval", args.end_time)
+        case.set("parcelsPerCell", args.parcels_per_cell)
+        if args.cells:
+            case.set("cellsX", args.cells[0])
+            case.set("cellsY", args.cells[1])
+        case.validate(("mppic",))
+    except HarnessError as exc:
+        ap.error(str(exc))
     with tempfile.TemporaryDirectory() as tmp:
         case_dir = render_case(case, "mppic", (args.keep or Path(tmp)) / "mppic")
         control = case_dir / "system" / "controlDict"

@@ -114,3 +114,18 @@ def test_parcel_cost_benchmark_divides_the_stages_by_the_parcel_steps():
     assert all(v > 0 for v in stages.values())
     # the stages are the time loop's work (the rest: the write check and the log)
     assert 0.8 < sum(stages.values()) / r["s_per_parcel_step"] <= 1.0
+
+
+def test_parcel_cost_benchmark_refuses_bad_input_before_it_runs():
+    for args, message in (
+        (["--parcels-per-cell", "-1"], "'parcelsPerCell' = -1.0 is outside the allowed range"),
+        (["--case", "no-such-case"], "case file 'no-such-case' not found"),
+        (["--cells", "24", "6"], "port 'inletMiddle'"),
+    ):
+        out = subprocess.run(
+            [sys.executable, str(BENCHMARKS / "parcel_cost.py"), *args],
+            capture_output=True,
+            text=True,
+            timeout=60,
+        )
+        assert out.returncode == 2 and message in out.stderr, out.stderr
