@@ -131,11 +131,17 @@ def profile_run(
     out = toolchain.run([app], cwd=case_dir)
     if out.returncode != 0:
         raise SystemExit(f"{app} failed in {case_dir}:\n{out.stdout[-2000:]}{out.stderr[-2000:]}")
+    return read_profiling(case_dir)
+
+
+def read_profiling(case_dir: Path) -> list[dict]:
+    """The profiling triggers (description, calls, totalTime [s]) of a case's last written
+    time."""
     written = sorted(
         (p for p in case_dir.glob("*/uniform/profiling")), key=lambda p: float(p.parts[-3])
     )
     if not written:
-        raise SystemExit(f"{app}: no profiling written in {case_dir}")
+        raise SystemExit(f"no profiling written in {case_dir}")
     triggers = FoamFile(written[-1])["profiling"]
     return [
         {

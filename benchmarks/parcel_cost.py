@@ -20,7 +20,7 @@ import json
 import tempfile
 from pathlib import Path
 
-from foamlib import FoamFile
+import concentration_cost
 
 from harness.case.case import load_case
 from harness.case.render import render_case
@@ -28,20 +28,7 @@ from harness.errors import HarnessError
 from harness.results.fields import read_balance
 from harness.run.runner import run_case
 
-PROFILING = "\nprofiling { active true; cpuInfo false; memInfo false; sysInfo false; }\n"
 STAGES = ("cloud", "projection", "particleFraction", "fluid", "balance")
-
-
-def sections(case_dir: Path) -> dict[str, float]:
-    """Each profiling section's total time [s] at the last written time."""
-    written = sorted(case_dir.glob("*/uniform/profiling"), key=lambda p: float(p.parts[-3]))
-    if not written:
-        raise SystemExit(f"no profiling written in {case_dir}")
-    triggers = FoamFile(written[-1])["profiling"]
-    return {
-        str(triggers[k]["description"]).strip('"'): float(triggers[k]["totalTime"])
-        for k in triggers
-    }
 
 
 def cost(case_dir: Path) -> dict:
@@ -50,7 +37,7 @@ def cost(case_dir: Path) -> dict:
     parcel_steps = float(balance["nParcels"].sum())
     if parcel_steps <= 0:
         raise SystemExit(f"{case_dir}: no parcels in the slot")
-    found = sections(case_dir)
+    found = {s["description"]: s["totalTime"] for s in concentration_cost.read_profiling(case_dir)}
     loop = [v for k, v in found.items() if k.startswith("time.run()")]
     if not loop:
         raise SystemExit(f"{case_dir}: the time loop's profiling is missing")
@@ -90,7 +77,7 @@ def main() -> int:
     with tempfile.TemporaryDirectory() as tmp:
         case_dir = render_case(case, "mppic", (args.keep or Path(tmp)) / "mppic")
         control = case_dir / "system" / "controlDict"
-        control.write_text(control.read_text() + PROFILING)
+        control.write_text(control.read_text() + concentration_cost.PROFILING)
         result = run_case(case_dir, watchdog=900)
         if not result.ok:
             raise SystemExit(f"{case_dir}: {result.message}\n" + "\n".join(result.log_tail))
