@@ -145,6 +145,26 @@ def test_the_cloud_summary_is_printed_at_written_times_only(paper_mass):
     assert counts[-1] == int(read_balance(case_dir).iloc[-1]["nParcels"]) > 0
 
 
+def test_a_rerun_of_allrun_starts_from_zero(tmp_path):
+    # A user who edits a dictionary, removes the solver's log and reruns ./Allrun gets a new
+    # run from 0/ with the edit, not a continuation from the last written time (that is for
+    # the runs Allrun goes on with after a re-split only: system/continuation).
+    case = paper_case(1000)
+    for key, value in (("cellsX", 20), ("cellsY", 5), ("endTime", 0.05), ("writeInterval", 0.05)):
+        case.set(key, value)
+    case_dir = render_case(case, METHOD, tmp_path / "case")
+    assert run_case(case_dir, watchdog=120).ok
+    params = case_dir / "constant" / "caseParameters"
+    text = params.read_text()
+    assert re.search(r"^endTime\s+0\.05;", text, re.M)
+    params.write_text(re.sub(r"^endTime\s+0\.05;", "endTime 0.1;", text, flags=re.M))
+    (case_dir / "log.fracturePICFoam").unlink()
+    assert run_case(case_dir, watchdog=120).ok
+    steps = re.findall(r"^Time = (\S+)", (case_dir / "log.fracturePICFoam").read_text(), re.M)
+    assert [float(t) for t in steps[:2]] == pytest.approx([0.005, 0.01]) and len(steps) == 20
+    assert time_names(case_dir) == ["0", "0.05", "0.1"]
+
+
 def test_packing_guard_keeps_cells_near_close_packing(paper_mass):
     # The solver records each step's largest particle fraction before any cap. Without
     # the packing barrier and the capped particle stress, cells jumped to 0.96-3.4 and the

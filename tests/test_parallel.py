@@ -440,6 +440,8 @@ def test_a_drifting_parcel_load_is_re_split_and_the_run_goes_on(tmp_path, toolch
     seeds = re.findall(r"Random seed of the cloud: (\d+)", log)
     assert len(set(seeds)) == len(seeds), seeds  # each part draws its own numbers
     assert not (case_dir / "rebalanceRequest").exists()
+    # the going-on runs' startFrom latestTime is gone with them: a rerun starts from 0/
+    assert not (case_dir / "system" / "continuation").exists()
 
     b, k = read_balance(case_dir), read_balance(dirs["kept"])
     assert np.allclose(np.diff(b["time"]), 5e-3) and b["time"].iloc[-1] == pytest.approx(1.0)
