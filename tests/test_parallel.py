@@ -176,12 +176,18 @@ def test_a_dead_rank_fails_the_run_and_leaves_no_rank_behind(tmp_path, toolchain
     outcome = {}
     runner = threading.Thread(target=lambda: outcome.update(r=run_case(case_dir, watchdog=60)))
     runner.start()
+    # A rank that dies in its time loop (a rank killed while MPI starts can leave mpirun
+    # waiting on PMIx, "PMIX ERROR: UNREACHABLE", one start in about eight on a loaded
+    # machine: the watchdog ends that run as hung)
+    log = case_dir / "log.concentrationTransportFoam"
     deadline = time.monotonic() + 60
     pids = []
-    while time.monotonic() < deadline and len(pids) < 2:
-        time.sleep(0.2)
+    while time.monotonic() < deadline and (
+        len(pids) < 2 or not log.is_file() or log.read_text().count("\nTime = ") < 2
+    ):
+        time.sleep(0.05)
         pids = _ranks_of(case_dir)
-    assert len(pids) == 2, "both ranks should be running"
+    assert len(pids) == 2, "both ranks should be running their time loop"
     os.kill(max(pids), signal.SIGKILL)
     runner.join(timeout=60)
     result = outcome["r"]
