@@ -182,12 +182,13 @@ def test_a_dead_rank_fails_the_run_and_leaves_no_rank_behind(tmp_path, toolchain
     log = case_dir / "log.concentrationTransportFoam"
     deadline = time.monotonic() + 60
     pids = []
-    while time.monotonic() < deadline and (
-        len(pids) < 2 or not log.is_file() or log.read_text().count("\nTime = ") < 2
-    ):
+    def in_time_loop():
+        return log.is_file() and log.read_text().count("\nTime = ") >= 2
+
+    while time.monotonic() < deadline and (len(pids) < 2 or not in_time_loop()):
         time.sleep(0.05)
         pids = _ranks_of(case_dir)
-    assert len(pids) == 2, "both ranks should be running their time loop"
+    assert len(pids) == 2 and in_time_loop(), "both ranks should be running their time loop"
     os.kill(max(pids), signal.SIGKILL)
     runner.join(timeout=60)
     result = outcome["r"]
