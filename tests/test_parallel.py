@@ -182,6 +182,7 @@ def test_a_dead_rank_fails_the_run_and_leaves_no_rank_behind(tmp_path, toolchain
     log = case_dir / "log.concentrationTransportFoam"
     deadline = time.monotonic() + 60
     pids = []
+
     def in_time_loop():
         return log.is_file() and log.read_text().count("\nTime = ") >= 2
 
