@@ -148,7 +148,8 @@ def test_the_cloud_summary_is_printed_at_written_times_only(paper_mass):
 def test_a_rerun_of_allrun_starts_from_zero(tmp_path):
     # A user who edits a dictionary, removes the solver's log and reruns ./Allrun gets a new
     # run from 0/ with the edit, not a continuation from the last written time (that is for
-    # the runs Allrun goes on with after a re-split only: system/continuation).
+    # the runs Allrun goes on with after a re-split only: system/continuation, which a run
+    # killed in the middle of that leaves behind).
     case = paper_case(1000)
     for key, value in (("cellsX", 20), ("cellsY", 5), ("endTime", 0.05), ("writeInterval", 0.05)):
         case.set(key, value)
@@ -159,6 +160,8 @@ def test_a_rerun_of_allrun_starts_from_zero(tmp_path):
     assert re.search(r"^endTime\s+0\.05;", text, re.M)
     params.write_text(re.sub(r"^endTime\s+0\.05;", "endTime 0.1;", text, flags=re.M))
     (case_dir / "log.fracturePICFoam").unlink()
+    # as a parallel run killed while going on after a re-split leaves it
+    (case_dir / "system" / "continuation").write_text("startFrom latestTime;\n")
     assert run_case(case_dir, watchdog=120).ok
     steps = re.findall(r"^Time = (\S+)", (case_dir / "log.fracturePICFoam").read_text(), re.M)
     assert [float(t) for t in steps[:2]] == pytest.approx([0.005, 0.01]) and len(steps) == 20
