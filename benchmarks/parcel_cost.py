@@ -3,7 +3,7 @@
 the laboratory case, measured in one run (not a timed test).
 
     .venv/bin/python benchmarks/parcel_cost.py [--case chun2020-slot] [--end-time 6]
-        [--parcels-per-cell 40] [--cells NX NY] [--json]
+        [--parcels-per-cell 40] [--cells NX NY] [--set NAME=VALUE ...] [--json]
 
 The case (default: the Chun et al. 2020 slot, three ports, 0.45 mm sand) runs serially
 through its own Allrun with OpenFOAM's profiling on. The solver's sections (cloud, projection,
@@ -11,6 +11,8 @@ particleFraction, fluid, balance, and its whole time loop) are divided by the pa
 the sum over the steps of the parcels in the slot (the balance file's nParcels), so each
 figure is seconds per parcel per step; the mean and largest parcel counts say what the
 figure is for. With --parcels-per-cell 40 the slot holds over 100,000 parcels after 5 s.
+--set changes any other case parameter, e.g. cloudMaxCourant=1 (one tracking sub-step a
+step instead of four: the README's section on it says what that costs in accuracy).
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ from pathlib import Path
 
 import concentration_cost
 
-from harness.case.case import load_case
+from harness.case.case import load_case, parse_assignment
 from harness.case.render import render_case
 from harness.errors import HarnessError
 from harness.results.fields import read_balance
@@ -59,6 +61,13 @@ def main() -> int:
     ap.add_argument("--end-time", type=float, default=6.0)
     ap.add_argument("--parcels-per-cell", type=float, default=40.0)
     ap.add_argument("--cells", type=int, nargs=2, metavar=("NX", "NY"))
+    ap.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="any other case parameter (repeatable), e.g. cloudMaxCourant=1",
+    )
     ap.add_argument("--keep", type=Path, help="keep the case in this folder")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
@@ -71,6 +80,8 @@ def main() -> int:
         if args.cells:
             case.set("cellsX", args.cells[0])
             case.set("cellsY", args.cells[1])
+        for item in args.set:
+            case.set(*parse_assignment(item))
         case.validate(("mppic",))
     except HarnessError as exc:
         ap.error(str(exc))
@@ -83,6 +94,7 @@ def main() -> int:
             raise SystemExit(f"{case_dir}: {result.message}\n" + "\n".join(result.log_tail))
         report = {"case": args.case, "end_time": args.end_time, **cost(case_dir)}
         report["parcels_per_cell"] = args.parcels_per_cell
+        report["set"] = dict(parse_assignment(item) for item in args.set)
     if args.json:
         print(json.dumps(report, indent=2))
     else:

@@ -62,6 +62,8 @@ def test_parallel_benchmark_reports_speedups_imbalance_and_a_cost_model():
         "0.1",
         "--methods",
         "concentration,mppic",
+        "--repeat",
+        "2",
     )
     assert r["np"] == 2
     for method in ("concentration", "mppic"):
@@ -70,6 +72,18 @@ def test_parallel_benchmark_reports_speedups_imbalance_and_a_cost_model():
         assert row["serial"]["steps"] == row["parallel"]["steps"] > 0
         ratio = row["serial"]["solver_s"] / row["parallel"]["solver_s"]
         assert row["speedup"] == pytest.approx(ratio, rel=1e-12)
+        # each time is the median of its repeats (two: their mean)
+        for kind in ("serial", "parallel"):
+            runs = row[kind]["solver_s_runs"]
+            assert len(runs) == 2 and row[kind]["solver_s"] == pytest.approx(sum(runs) / 2)
+        # the machine's ceiling: two serial copies at once, N T_alone / mean(T_together)
+        together = row["serial_copies_at_once"]
+        assert together["copies"] == 2 and len(together["solver_s"]) == 2
+        assert together["solver_s"] in together["solver_s_runs"]
+        assert all(t > 0 for t in together["solver_s"])
+        bound = 2 * row["serial"]["solver_s"] / (sum(together["solver_s"]) / 2)
+        assert row["machine_ceiling"] == pytest.approx(bound, rel=1e-12)
+        assert row["fraction_of_ceiling"] == pytest.approx(row["speedup"] / bound, rel=1e-12)
         model = r["methods"][method]["cost_model"]
         assert model["s_per_cell_step"] > 0
         f = model["serial_fraction"]

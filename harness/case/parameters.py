@@ -425,7 +425,10 @@ PARAMETERS: dict[str, Spec] = _specs(
         "cloudMaxCourant",
         0.3,
         "",
-        "largest fraction of a cell a parcel crosses in one tracking sub-step (the cloud's maxCo)",
+        "largest fraction of a cell a parcel crosses, and of the time step it integrates, in "
+        "one tracking sub-step (the cloud's maxCo): every parcel takes at least "
+        "1/cloudMaxCourant sub-steps a step, each evaluating all its forces (1: one, a cloud stage "
+        "about 2.4x cheaper, the slurry front 1-1.5 % further ahead: README)",
         "mppic",
         1e-3,
         1.0,
