@@ -12,7 +12,7 @@ the sum over the steps of the parcels in the slot (the balance file's nParcels),
 figure is seconds per parcel per step; the mean and largest parcel counts say what the
 figure is for. With --parcels-per-cell 40 the slot holds over 100,000 parcels after 5 s.
 --set changes any other case parameter, e.g. cloudMaxCourant=1 (one tracking sub-step a
-step instead of four: the README's section on it says what that costs in accuracy).
+step instead of four: the README's "Tracking sub-steps" says what that changes).
 """
 
 from __future__ import annotations

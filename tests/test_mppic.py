@@ -2,10 +2,12 @@
 cases, the wall-damping closure, and the packing guard on the paper case."""
 
 import re
+import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
+from foamlib import FoamFile
 
 from harness.case.case import paper_case
 from harness.case.render import render_case
@@ -166,6 +168,72 @@ def test_a_rerun_of_allrun_starts_from_zero(tmp_path):
     steps = re.findall(r"^Time = (\S+)", (case_dir / "log.fracturePICFoam").read_text(), re.M)
     assert [float(t) for t in steps[:2]] == pytest.approx([0.005, 0.01]) and len(steps) == 20
     assert time_names(case_dir) == ["0", "0.05", "0.1"]
+
+
+def _one_step_drag_on_the_fluid(state: Path, where: Path, sub_step: float, contact: str):
+    """The vertical momentum the parcels hand the fluid (the cloud's UTrans, summed) in one
+    step from the last written time of `state`, with that tracking sub-step and wallContact."""
+    shutil.copytree(state, where)
+    params = where / "constant" / "caseParameters"
+    text = params.read_text()
+    start = float(time_names(where)[-1])
+    for name, value in (
+        ("endTime", f"{start + 0.005:.6g}"),
+        ("writeInterval", "0.005"),
+        ("cloudMaxCourant", f"{sub_step:g}"),
+        ("wallContact", contact),
+    ):
+        text, n = re.subn(rf"^{name}\s+\S+;", f"{name} {value};", text, flags=re.M)
+        assert n == 1, name
+    params.write_text(text)
+    control = where / "system" / "controlDict"
+    text, n = re.subn(
+        r"^startFrom\s+startTime;", "startFrom latestTime;", control.read_text(), flags=re.M
+    )
+    assert n == 1
+    control.write_text(text)
+    (where / "log.fracturePICFoam").unlink()
+    result = run_case(where, watchdog=120)
+    assert result.ok, result.message
+    utrans = FoamFile(where / time_names(where)[-1] / "kinematicCloud:UTrans")["value"]
+    return float(np.asarray(utrans, dtype=float)[:, 1].sum())
+
+
+def test_parcels_resting_on_the_bottom_give_the_fluid_the_same_drag_at_any_sub_step(
+    tmp_path,
+):
+    # A parcel on the bottom wall used to only bounce (rebound, e = 1) and fall back, so its
+    # mean velocity into the wall, and the part of its weight its drag handed to the fluid,
+    # grew with the tracking sub-step: from one state of the laboratory slot, one step gave
+    # the fluid 13 % more downward drag with one sub-step than with ten, and the slurry front
+    # ran 1-1.5 % ahead. With wallContact the wall carries a parcel that touches it.
+    # The state: parcels bouncing on the bottom, as they did (wallContact off).
+    case = paper_case(1000)
+    for key, value in (
+        ("cellsX", 40),
+        ("cellsY", 10),
+        ("endTime", 2.0),
+        ("writeInterval", 2.0),
+        ("wallContact", False),
+        ("cloudMaxCourant", 0.3),
+    ):
+        case.set(key, value)
+    state = render_case(case, METHOD, tmp_path / "state")
+    assert run_case(state, watchdog=300).ok
+    drag = {
+        (sub_step, contact): _one_step_drag_on_the_fluid(
+            state, tmp_path / f"{contact}-{sub_step}", sub_step, contact
+        )
+        for sub_step in (0.1, 1.0)
+        for contact in ("on", "off")
+    }
+    assert all(v < 0 for v in drag.values()), drag  # the suspension's weight, downwards
+    off = drag[(1.0, "off")] / drag[(0.1, "off")]
+    on = drag[(1.0, "on")] / drag[(0.1, "on")]
+    # bouncing: one sub-step hands the fluid more weight (here 7 % more); resting on the
+    # wall: 1.1 % less (the laboratory slot: 13 % against 1.2 %)
+    assert off > 1.03, drag
+    assert abs(on - 1) < 0.02, drag
 
 
 def test_packing_guard_keeps_cells_near_close_packing(paper_mass):

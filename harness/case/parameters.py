@@ -404,6 +404,15 @@ PARAMETERS: dict[str, Spec] = _specs(
         "mppic",
     ),
     Spec(
+        "wallContact",
+        True,
+        "",
+        "a parcel whose centre is within its radius of a wall rests on it (the packing "
+        "barrier blocks the wall as a packed neighbour), on/off; off: it only bounces, and "
+        "the part of its weight its drag gives the fluid grows with the tracking sub-step",
+        "mppic",
+    ),
+    Spec(
         "packingProjectionTolerance",
         0.02,
         "",
@@ -427,8 +436,9 @@ PARAMETERS: dict[str, Spec] = _specs(
         "",
         "largest fraction of a cell a parcel crosses, and of the time step it integrates, in "
         "one tracking sub-step (the cloud's maxCo): every parcel takes at least "
-        "1/cloudMaxCourant sub-steps a step, each evaluating all its forces (1: one, a cloud stage "
-        "about 2.4x cheaper, the slurry front 1-1.5 % further ahead: README)",
+        "1/cloudMaxCourant sub-steps a step, each evaluating all its forces (1: one, the cloud "
+        "stage about 2.4x cheaper, fronts and banks the same within the seeds' spread, a "
+        "dense bed a little less compact: README)",
         "mppic",
         1e-3,
         1.0,

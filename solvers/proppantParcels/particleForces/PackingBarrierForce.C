@@ -6,6 +6,7 @@
 
 #include "PackingBarrierForce.H"
 #include "packingRamp.H"
+#include "wallPolyPatch.H"
 
 template<class CloudType>
 Foam::scalar Foam::PackingBarrierForce<CloudType>::ramp(const scalar theta) const
@@ -30,8 +31,12 @@ Foam::PackingBarrierForce<CloudType>::PackingBarrierForce
         this->coeffs().template getOrDefault<word>("fraction", "particleFraction")
     ),
     hold_(mesh.nCells(), 0),
-    holdAcross_(mesh.nBoundaryFaces(), 0)
+    holdAcross_(mesh.nBoundaryFaces(), 0),
+    wallContact_(this->coeffs().template getOrDefault<Switch>("wallContact", false)),
+    wallFace_(mesh.nBoundaryFaces(), false),
+    wallCell_(mesh.nCells(), false)
 {
+    markWalls();
     if (!(alphaPacked_ > 0 && alphaPacked_ < 1 && width_ > 0 && width_ < alphaPacked_))
     {
         FatalIOErrorInFunction(this->coeffs())
@@ -52,8 +57,54 @@ Foam::PackingBarrierForce<CloudType>::PackingBarrierForce
     width_(pb.width_),
     fractionName_(pb.fractionName_),
     hold_(pb.hold_),
-    holdAcross_(pb.holdAcross_)
+    holdAcross_(pb.holdAcross_),
+    wallContact_(pb.wallContact_),
+    wallFace_(pb.wallFace_),
+    wallCell_(pb.wallCell_)
 {}
+
+
+template<class CloudType>
+void Foam::PackingBarrierForce<CloudType>::markWalls()
+{
+    if (!wallContact_)
+    {
+        return;
+    }
+    const fvMesh& mesh = this->mesh();
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        if (!isA<wallPolyPatch>(pp))
+        {
+            continue;
+        }
+        forAll(pp, i)
+        {
+            wallFace_[pp.start() + i - mesh.nInternalFaces()] = true;
+            wallCell_[pp.faceCells()[i]] = true;
+        }
+    }
+}
+
+
+template<class CloudType>
+bool Foam::PackingBarrierForce<CloudType>::touchesWall
+(
+    const point& x,
+    const scalar radius,
+    const label facei
+) const
+{
+    const fvMesh& mesh = this->mesh();
+    if (mesh.isInternalFace(facei) || !wallFace_[facei - mesh.nInternalFaces()])
+    {
+        return false;
+    }
+    // Distance of the parcel's centre from the face's plane (the outward
+    // normal of a boundary face points out of the domain)
+    const vector& S = mesh.faceAreas()[facei];
+    return ((mesh.faceCentres()[facei] - x) & (S/mag(S))) <= radius;
+}
 
 
 template<class CloudType>
@@ -121,10 +172,18 @@ Foam::forceSuSp Foam::PackingBarrierForce<CloudType>::calcNonCoupled
           ? hold_[own[facei] == celli ? nei[facei] : own[facei]]
           : holdAcross_[facei - mesh.nInternalFaces()];
     };
+    // A wall the parcel touches blocks as a packed neighbour does
+    const bool nearWall = wallContact_ && wallCell_[celli];
+    const point x(nearWall ? p.position() : point::zero);
+    const scalar radius = 0.5*p.d();
     scalar hMax = 0;
     for (const label facei : faces)
     {
         hMax = max(hMax, across(facei));
+        if (nearWall && hMax < 1 && touchesWall(x, radius, facei))
+        {
+            hMax = 1;
+        }
     }
     if (hMax <= 0)
     {
@@ -151,7 +210,8 @@ Foam::forceSuSp Foam::PackingBarrierForce<CloudType>::calcNonCoupled
     vector Unew(U);
     for (const label facei : faces)
     {
-        const scalar h = across(facei);
+        const scalar h =
+            (nearWall && touchesWall(x, radius, facei)) ? 1 : across(facei);
         if (h <= 0)
         {
             continue;

@@ -36,9 +36,20 @@ Description
     Non-coupled and explicit: Su = m (u' - u)/dt; its momentum goes to the bank
     and the walls, not to the fluid.
 
+    With wallContact on, a wall face (a patch of type wall) blocks the same
+    way (h = 1) a parcel whose centre lies within its radius of the face: a
+    grain that touches the wall rests on it. Without that a parcel on the
+    bottom only bounced (rebound, e = 1) and fell back: its mean velocity
+    into the wall, and so the part of its weight its drag handed to the fluid
+    instead of the wall, grew with the tracking sub-step (one step from the
+    same state of the laboratory slot: 13 % more downward drag on the fluid
+    with one sub-step a step than with ten, nearly all from the parcels within
+    2.6 mm of the bottom), and the slurry front ran ahead with it.
+
 Usage (kinematicCloudProperties, subModels.particleForces)
-    packingBarrier { alphaPacked 0.6; width 0.05; }
-    (optional: fraction particleFraction;, the default)
+    packingBarrier { alphaPacked 0.6; width 0.05; wallContact on; }
+    (optional: fraction particleFraction;, the default; wallContact off, the
+    default, leaves the walls to the patch interaction alone)
 
 \*---------------------------------------------------------------------------*/
 
@@ -67,6 +78,20 @@ class PackingBarrierForce
     //  of the cell across a coupled (processor) patch, rebuilt each step
     scalarField hold_;
     scalarField holdAcross_;
+
+    //- Whether a parcel touching a wall face rests on it (wallContact)
+    const bool wallContact_;
+
+    //- Per boundary face: on a wall patch; per cell: has such a face
+    boolList wallFace_;
+    boolList wallCell_;
+
+    //- Mark the wall faces and their cells (wallContact only)
+    void markWalls();
+
+    //- Whether a parcel centred at x touches face facei of its cell, a wall
+    //  face: its centre within radius of the face's plane
+    bool touchesWall(const point& x, const scalar radius, const label facei) const;
 
     scalar ramp(const scalar theta) const;
 

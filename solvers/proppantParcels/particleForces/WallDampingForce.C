@@ -89,9 +89,55 @@ Foam::forceSuSp Foam::WallDampingForce<CloudType>::calcNonCoupled
             const scalar w = slot_.nominal()*slot_.ratio()[p.cell()];
             rate *= wallDragExcess(d/w)/wallDragExcess(d/slot_.nominal());
         }
-        value.Su() = -mass*p.U()*(1 - exp(-dt*rate))/dt;
+        // Alone, integrated exactly from the sub-step's start velocity, the
+        // damping's fixed point next to the implicit drag (rate b) is off by
+        // about (r dt)(r/b)/2 relative, and b is at least Stokes's rate: where
+        // that bound is under 1e-3 (water) the cheap form, above it the one
+        // integrated with the drag, which evaluates the other forces again
+        const scalar stokesRate = 18*muc/(p.rho()*sqr(p.d()));
+        value.Su() =
+            0.5*dt*rate*rate/stokesRate < 1e-3
+          ? -mass*p.U()*(1 - exp(-dt*rate))/dt
+          : mass*withTheDrag(p, td, dt, mass, Re, muc, rate);
     }
     return value;
+}
+
+
+template<class CloudType>
+Foam::vector Foam::WallDampingForce<CloudType>::withTheDrag
+(
+    const typename CloudType::parcelType& p,
+    const typename CloudType::parcelType::trackingData& td,
+    const scalar dt,
+    const scalar mass,
+    const scalar Re,
+    const scalar muc,
+    const scalar rate
+) const
+{
+    // OpenFOAM ends the sub-step at u_new = (u + dt (a + s))/(1 + dt b): a the
+    // acceleration of the coupled forces (the drag towards the fluid, b its
+    // implicit rate) and of the other non-coupled ones, s this force's. Over
+    // the sub-step, with these frozen, du/dt = a - (b + r) u ends at
+    //     u_exact = u_inf + (u - u_inf) exp(-(b + r) dt),  u_inf = a/(b + r),
+    // and s is chosen to end there.
+    const typename CloudType::forceType& forces = this->owner().forces();
+    const forceSuSp Fcp(forces.calcCoupled(p, td, dt, mass, Re, muc));
+    vector a((Fcp.Sp()*td.Uc() + Fcp.Su())/mass);
+    forAll(forces, i)
+    {
+        // (the packing barrier works from everything else, this force included)
+        if (&forces[i] != this && forces[i].type() != "packingBarrier")
+        {
+            a += forces[i].calcNonCoupled(p, td, dt, mass, Re, muc).Su()/mass;
+        }
+    }
+    const scalar b = Fcp.Sp()/mass;
+    const vector& u = p.U();
+    const vector uInf(a/(b + rate));
+    const vector uExact(uInf + (u - uInf)*exp(-(b + rate)*dt));
+    return (uExact*(1 + b*dt) - u)/dt - a;
 }
 
 

@@ -11,11 +11,24 @@ Description
     The fracture faces act on a depth-averaged parcel's velocity relative to
     the walls (not relative to the fluid), so the momentum goes to the walls:
     a non-coupled force. OpenFOAM applies non-coupled forces explicitly, and
-    tauW can be shorter than the time step (viscous fluids), so the damping is
-    integrated exactly over the sub-step dt:
-        Su = -m u_p (1 - exp(-dt/tauW)) / dt,
-    which removes exactly the velocity that pure damping would remove and can
-    never reverse it (unconditionally stable).
+    tauW can be shorter than the time step (viscous fluids), while the drag
+    it acts with is integrated implicitly. So the damping is integrated
+    together with the drag: with the drag rate b, the other forces'
+    acceleration a (drag towards the fluid included) and r = 1/tauW frozen
+    over the sub-step dt, du/dt = a - (b + r) u ends at
+        u_exact = u_inf + (u - u_inf) exp(-(b + r) dt),  u_inf = a/(b + r),
+    and Su is the force that makes OpenFOAM's step (u + dt (a + Su/m))/(1 +
+    dt b) end there: exact, and the same after any number of sub-steps. Where
+    (r dt)(r/b_Stokes)/2 < 1e-3 (water at 5 ms: 7.5e-4) the damping alone is
+    integrated exactly instead, Su = -m u (1 - exp(-dt r))/dt, from the
+    sub-step's start velocity: its fixed point is then within about that
+    bound of the exact one (b is at least Stokes's 18 mu/(rho_p d^2)), and it
+    does not evaluate the other forces again (the second evaluation put the
+    laboratory slot's cost per parcel-step up from 3.26 to 4.54 us).
+    That cheap form alone, next to a drag much
+    faster than the step (100 cP: b dt = 13, r dt = 1.35) that left the parcels
+    at 0.95 of the fluid's speed with one sub-step a step and 0.92 with four,
+    against the model's b/(b + r) = 0.91, and the slurry front 2 % ahead.
 
     1/tauW (coefficient "dampingRate", 1/s; 0 = off) is derived in the case from the
     hydrodynamic wall effect on a sphere midway between two parallel walls
@@ -68,6 +81,19 @@ class WallDampingForce
 
     //- f(r) - 1 of Faxen's two-wall factor, r = d/w
     static scalar wallDragExcess(const scalar r);
+
+    //- The damping's acceleration that ends the sub-step where the drag and
+    //  the damping together take the parcel (see Description)
+    vector withTheDrag
+    (
+        const typename CloudType::parcelType& p,
+        const typename CloudType::parcelType::trackingData& td,
+        const scalar dt,
+        const scalar mass,
+        const scalar Re,
+        const scalar muc,
+        const scalar rate
+    ) const;
 
 public:
 
