@@ -7,6 +7,7 @@
 #include "PackingBarrierForce.H"
 #include "packingRamp.H"
 #include "wallPolyPatch.H"
+#include "otherForces.H"
 
 template<class CloudType>
 Foam::scalar Foam::PackingBarrierForce<CloudType>::ramp(const scalar theta) const
@@ -193,18 +194,18 @@ Foam::forceSuSp Foam::PackingBarrierForce<CloudType>::calcNonCoupled
     // The step integrates U_new = (U' + dt a)/(1 + dt b), with a the coupled
     // (drag, pressure-gradient) acceleration towards the fluid plus gravity:
     // choose U' so that U_new has no component into a packed face.
-    const typename CloudType::forceType& forces = this->owner().forces();
-    const forceSuSp Fcp(forces.calcCoupled(p, td, dt, mass, Re, muc));
-    vector a((Fcp.Sp()*td.Uc() + Fcp.Su())/mass);
     // ... plus every other non-coupled force (gravity, particle stress, wall
     // damping): the stress in particular pushes parcels out of dense cells.
-    forAll(forces, i)
-    {
-        if (&forces[i] != this)
-        {
-            a += forces[i].calcNonCoupled(p, td, dt, mass, Re, muc).Su()/mass;
-        }
-    }
+    scalar b = 0;
+    const vector a
+    (
+        otherForcesAcceleration
+        (
+            this->owner(), p, td, dt, mass, Re, muc,
+            [this](const ParticleForce<CloudType>& f) { return &f == this; },
+            b
+        )
+    );
 
     const vector U(p.U());
     vector Unew(U);

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "WallDampingForce.H"
+#include "otherForces.H"
 
 template<class CloudType>
 Foam::scalar Foam::WallDampingForce<CloudType>::wallDragExcess(const scalar r)
@@ -122,18 +123,20 @@ Foam::vector Foam::WallDampingForce<CloudType>::withTheDrag
     // the sub-step, with these frozen, du/dt = a - (b + r) u ends at
     //     u_exact = u_inf + (u - u_inf) exp(-(b + r) dt),  u_inf = a/(b + r),
     // and s is chosen to end there.
-    const typename CloudType::forceType& forces = this->owner().forces();
-    const forceSuSp Fcp(forces.calcCoupled(p, td, dt, mass, Re, muc));
-    vector a((Fcp.Sp()*td.Uc() + Fcp.Su())/mass);
-    forAll(forces, i)
-    {
-        // (the packing barrier works from everything else, this force included)
-        if (&forces[i] != this && forces[i].type() != "packingBarrier")
-        {
-            a += forces[i].calcNonCoupled(p, td, dt, mass, Re, muc).Su()/mass;
-        }
-    }
-    const scalar b = Fcp.Sp()/mass;
+    // (the packing barrier works from everything else, this force included)
+    scalar b = 0;
+    const vector a
+    (
+        otherForcesAcceleration
+        (
+            this->owner(), p, td, dt, mass, Re, muc,
+            [this](const ParticleForce<CloudType>& f)
+            {
+                return &f == this || f.type() == "packingBarrier";
+            },
+            b
+        )
+    );
     const vector& u = p.U();
     const vector uInf(a/(b + rate));
     const vector uExact(uInf + (u - uInf)*exp(-(b + rate)*dt));
