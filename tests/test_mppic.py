@@ -75,6 +75,11 @@ def test_batch_sedimentation_packs_a_bed_at_close_packing(tmp_path, mu, c0):
     bed = grid.y < 0.5 * q["final_bed_height"]["expected"]
     assert np.median(alpha[bed]) >= 0.6 - 0.01, alpha[bed]
     assert alpha.max() <= 0.6 + 0.02
+    # ... and stayed uniform once settled: with one tracking sub-step a step, parcels that
+    # moved with the last step's velocity into cells packed since made the settled bed go
+    # unstable (cells 0.54-0.66, spread 0.03-0.04) until the barrier also stopped them
+    # before the move (0.001)
+    assert np.std(alpha[bed]) <= 0.005, alpha[bed]
 
 
 def test_faxen_wall_damping_rate():

@@ -432,13 +432,13 @@ PARAMETERS: dict[str, Spec] = _specs(
     ),
     Spec(
         "cloudMaxCourant",
-        0.3,
+        1.0,
         "",
         "largest fraction of a cell a parcel crosses, and of the time step it integrates, in "
         "one tracking sub-step (the cloud's maxCo): every parcel takes at least "
-        "1/cloudMaxCourant sub-steps a step, each evaluating all its forces (1: one, the cloud "
-        "stage about 2.4x cheaper, fronts and banks the same within the seeds' spread, a "
-        "dense bed a little less compact: README)",
+        "1/cloudMaxCourant sub-steps a step, each evaluating all its forces (1: one; 0.3: "
+        "four, the cloud stage about 2.4x dearer, fronts, inventory and banks the same within "
+        "the seeds' spread: README)",
         "mppic",
         1e-3,
         1.0,

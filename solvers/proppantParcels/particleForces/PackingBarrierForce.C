@@ -138,6 +138,107 @@ void Foam::PackingBarrierForce<CloudType>::cacheFields(const bool store)
             holdAcross_[offset + i] = ramp(thetaNbr[i]);
         }
     }
+    stopAtBlockedFaces();
+}
+
+
+template<class CloudType>
+Foam::scalar Foam::PackingBarrierForce<CloudType>::blocking
+(
+    const label celli,
+    const label facei,
+    const bool nearWall,
+    const point& x,
+    const scalar radius
+) const
+{
+    const fvMesh& mesh = this->mesh();
+    if (mesh.isInternalFace(facei))
+    {
+        const label own = mesh.owner()[facei];
+        return hold_[own == celli ? mesh.neighbour()[facei] : own];
+    }
+    if (nearWall && touchesWall(x, radius, facei))
+    {
+        return 1;
+    }
+    return holdAcross_[facei - mesh.nInternalFaces()];
+}
+
+
+template<class CloudType>
+Foam::vector Foam::PackingBarrierForce<CloudType>::outwardNormal
+(
+    const label celli,
+    const label facei
+) const
+{
+    // From the mesh's face areas: Sf()[facei] would read past the internal
+    // faces
+    const fvMesh& mesh = this->mesh();
+    const vector& S = mesh.faceAreas()[facei];
+    const vector n(S/mag(S));
+    return
+        mesh.isInternalFace(facei) && mesh.owner()[facei] != celli ? -n : n;
+}
+
+
+template<class CloudType>
+void Foam::PackingBarrierForce<CloudType>::stopAtBlockedFaces()
+{
+    const fvMesh& mesh = this->mesh();
+    const cellList& cells = mesh.cells();
+
+    // Per cell, its faces that can block: the outward normal, the ramp across
+    // (1 for a wall face, which blocks only a parcel touching it) and the
+    // wall face's label (-1 otherwise); most cells have none
+    labelList first(mesh.nCells() + 1);
+    DynamicList<vector> normal(mesh.nCells());
+    DynamicList<scalar> ramp(mesh.nCells());
+    DynamicList<label> wallFace(mesh.nCells());
+    forAll(cells, celli)
+    {
+        first[celli] = normal.size();
+        for (const label facei : cells[celli])
+        {
+            const bool wall =
+                wallContact_ && !mesh.isInternalFace(facei)
+             && wallFace_[facei - mesh.nInternalFaces()];
+            const scalar h =
+                wall ? 1 : blocking(celli, facei, false, point::zero, 0);
+            if (h > 0)
+            {
+                normal.append(outwardNormal(celli, facei));
+                ramp.append(h);
+                wallFace.append(wall ? facei : -1);
+            }
+        }
+    }
+    first[mesh.nCells()] = normal.size();
+    if (returnReduce(normal.empty(), andOp<bool>()))
+    {
+        return;
+    }
+
+    for (auto& p : this->owner())
+    {
+        const label celli = p.cell();
+        vector& U = p.U();
+        for (label k = first[celli]; k < first[celli + 1]; ++k)
+        {
+            // Only a velocity into the face is changed: the parcel's position
+            // (a wall touch) is needed for those alone
+            const scalar Un = U & normal[k];
+            if
+            (
+                Un > 0
+             && (wallFace[k] < 0 || touchesWall(p.position(), 0.5*p.d(), wallFace[k]))
+            )
+            {
+                U -= ramp[k]*Un*normal[k];
+            }
+        }
+    }
 }
 
 
@@ -157,22 +258,9 @@ Foam::forceSuSp Foam::PackingBarrierForce<CloudType>::calcNonCoupled
     {
         return value;
     }
-    const fvMesh& mesh = this->mesh();
     const label celli = p.cell();
-    const labelUList& own = mesh.owner();
-    const labelUList& nei = mesh.neighbour();
-    const cell& faces = mesh.cells()[celli];
+    const cell& faces = this->mesh().cells()[celli];
 
-    // Ramp of the packing across each face of this cell (0 where free); read
-    // twice rather than stored: a list per call was a heap allocation for
-    // every parcel of every step, most of them far from any packed cell
-    auto across = [&](const label facei)
-    {
-        return
-            mesh.isInternalFace(facei)
-          ? hold_[own[facei] == celli ? nei[facei] : own[facei]]
-          : holdAcross_[facei - mesh.nInternalFaces()];
-    };
     // A wall the parcel touches blocks as a packed neighbour does
     const bool nearWall = wallContact_ && wallCell_[celli];
     const point x(nearWall ? p.position() : point::zero);
@@ -180,11 +268,7 @@ Foam::forceSuSp Foam::PackingBarrierForce<CloudType>::calcNonCoupled
     scalar hMax = 0;
     for (const label facei : faces)
     {
-        hMax = max(hMax, across(facei));
-        if (nearWall && hMax < 1 && touchesWall(x, radius, facei))
-        {
-            hMax = 1;
-        }
+        hMax = max(hMax, blocking(celli, facei, nearWall, x, radius));
     }
     if (hMax <= 0)
     {
@@ -192,10 +276,10 @@ Foam::forceSuSp Foam::PackingBarrierForce<CloudType>::calcNonCoupled
     }
 
     // The step integrates U_new = (U' + dt a)/(1 + dt b), with a the coupled
-    // (drag, pressure-gradient) acceleration towards the fluid plus gravity:
-    // choose U' so that U_new has no component into a packed face.
-    // ... plus every other non-coupled force (gravity, particle stress, wall
-    // damping): the stress in particular pushes parcels out of dense cells.
+    // (drag, pressure-gradient) acceleration towards the fluid plus every
+    // other non-coupled force (gravity, particle stress, wall damping: the
+    // stress in particular pushes parcels out of dense cells): choose U' so
+    // that U_new has no component into a blocking face.
     scalar b = 0;
     const vector a
     (
@@ -211,21 +295,12 @@ Foam::forceSuSp Foam::PackingBarrierForce<CloudType>::calcNonCoupled
     vector Unew(U);
     for (const label facei : faces)
     {
-        const scalar h =
-            (nearWall && touchesWall(x, radius, facei)) ? 1 : across(facei);
-        if (h <= 0)
+        const scalar h = blocking(celli, facei, nearWall, x, radius);
+        if (h > 0)
         {
-            continue;
+            const vector n(outwardNormal(celli, facei));
+            Unew -= h*max((Unew & n) + dt*(a & n), 0)*n;
         }
-        // Outward normal of the face seen from this cell (from the mesh's
-        // face areas: Sf()[facei] would read past the internal faces)
-        const vector& S = mesh.faceAreas()[facei];
-        vector n(S/mag(S));
-        if (mesh.isInternalFace(facei) && own[facei] != celli)
-        {
-            n = -n;
-        }
-        Unew -= h*max((Unew & n) + dt*(a & n), 0)*n;
     }
 
     value.Su() = mass*(Unew - U)/dt;

@@ -36,6 +36,17 @@ Description
     Non-coupled and explicit: Su = m (u' - u)/dt; its momentum goes to the bank
     and the walls, not to the fluid.
 
+    OpenFOAM moves a parcel with the velocity its last sub-step ended with
+    and only then evaluates the forces. With one sub-step a step (maxCo 1)
+    that is the velocity of the last step, made free of motion into the
+    cells packed then; cells that packed since (the top of a growing bed)
+    were entered with it, a whole step's travel, and a settled bed in a
+    closed column went unstable in 0.3 s (cells 0.54-0.66 where four
+    sub-steps keep 0.599). So each step, once the ramp is rebuilt, the same
+    face-by-face removal u -= h_n max(u.n, 0) n is applied to the velocity
+    every parcel starts the step with: the contact stops the grain before it
+    moves, as it would have in a sub-step of its own.
+
     With wallContact on, a wall face (a patch of type wall) blocks the same
     way (h = 1) a parcel whose centre lies within its radius of the face: a
     grain that touches the wall rests on it. Without that a parcel on the
@@ -94,6 +105,25 @@ class PackingBarrierForce
     bool touchesWall(const point& x, const scalar radius, const label facei) const;
 
     scalar ramp(const scalar theta) const;
+
+    //- How much face facei of celli blocks a parcel of the given radius
+    //  centred at x: the ramp of the cell across, or 1 for a wall face it
+    //  touches (nearWall: celli has a wall face and wallContact is on)
+    scalar blocking
+    (
+        const label celli,
+        const label facei,
+        const bool nearWall,
+        const point& x,
+        const scalar radius
+    ) const;
+
+    //- Outward unit normal of face facei seen from celli
+    vector outwardNormal(const label celli, const label facei) const;
+
+    //- Remove from every parcel's velocity its component into a blocking
+    //  face of its cell, before the step moves the parcels with it
+    void stopAtBlockedFaces();
 
 public:
 
