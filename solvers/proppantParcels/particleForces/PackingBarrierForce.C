@@ -215,7 +215,7 @@ void Foam::PackingBarrierForce<CloudType>::stopAtBlockedFaces()
         }
     }
     first[mesh.nCells()] = normal.size();
-    if (returnReduce(normal.empty(), andOp<bool>()))
+    if (normal.empty())
     {
         return;
     }
