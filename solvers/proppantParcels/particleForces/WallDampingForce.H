@@ -25,10 +25,10 @@ Description
     bound of the exact one (b is at least Stokes's 18 mu/(rho_p d^2)), and it
     does not evaluate the other forces again (the second evaluation put the
     laboratory slot's cost per parcel-step up from 3.26 to 4.54 us).
-    That cheap form alone, next to a drag much
-    faster than the step (100 cP: b dt = 13, r dt = 1.35) that left the parcels
-    at 0.95 of the fluid's speed with one sub-step a step and 0.92 with four,
-    against the model's b/(b + r) = 0.91, and the slurry front 2 % ahead.
+    Used everywhere, that cheap form, next to a drag much faster than the
+    step (100 cP: b dt = 13, r dt = 1.35), left the parcels at 0.95 of the
+    fluid's speed with one sub-step a step and 0.92 with four, against the
+    model's b/(b + r) = 0.91, and the slurry front 2 % ahead.
 
     1/tauW (coefficient "dampingRate", 1/s; 0 = off) is derived in the case from the
     hydrodynamic wall effect on a sphere midway between two parallel walls
