@@ -7,6 +7,7 @@ import itertools
 import re
 from pathlib import Path
 
+import numpy as np
 import pytest
 from foamlib import FoamFile
 
@@ -122,6 +123,38 @@ def run_both(case, tmp: Path, toolchain) -> dict[str, Path]:
         result = run_case(dirs[method], toolchain=toolchain, watchdog=120)
         assert result.ok, result.message
     return dirs
+
+
+def test_end_time_may_end_a_schedule_early_and_keeps_its_stages_as_written(tmp_path):
+    """--end-time before the last stages: refused in a case file, allowed from the command
+    line with a note, and the stages before run as written (the ramp toward the shut-in
+    at 1.5 s is halfway at 1.25 s, not squeezed to end at the new end time)."""
+    from harness.case.case import Overrides, build_case
+    from harness.case.schedule import port_series
+
+    path = scheduled_case(tmp_path)
+    text = path.read_text().replace("endTime = 2.0", "endTime = 1.25")
+    short = tmp_path / "short.toml"
+    short.write_text(text.replace("writeInterval = 0.5", "writeInterval = 0.25"))
+    with pytest.raises(HarnessError, match=r"'shut-in'.*not before endTime.*--end-time"):
+        load_case(short).validate()
+    case, notes = build_case(str(path), Overrides(end_time=1.25))
+    case.validate()
+    assert any("before stage 'shut-in' (from 1.5 s)" in n for n in notes), notes
+    full = load_case(path)
+    for port_cut, port_full in zip(case.ports, full.ports, strict=True):
+        if not port_cut.inlet:
+            continue
+        times, _, concs = port_series(case, port_cut)
+        full_times, _, full_concs = port_series(full, port_full)
+        assert float(np.interp(1.25, times, concs)) == pytest.approx(0.115)
+        assert float(np.interp(1.25, times, concs)) == pytest.approx(
+            float(np.interp(1.25, full_times, full_concs))
+        )
+    # and it renders and names the stage on the command line
+    out = tmp_path / "run"
+    args = ["render", "--case", str(path), "--end-time", "1.25", "--out", str(out)]
+    assert main([*args, "--method", "concentration"]) == 0
 
 
 @pytest.fixture(scope="module")

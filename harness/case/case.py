@@ -68,6 +68,9 @@ class Case:
     ports: list[Port] = field(default_factory=list)
     #: the injection schedule (harness/case/schedule.py); empty: constant injection
     stages: list[Stage] = field(default_factory=list)
+    #: set by --end-time: the run may end before some stages start (they stay in the
+    #: tables, so that the stages before them, a ramp toward one included, run as written)
+    end_time_cuts_schedule: bool = False
     #: proppant classes (harness/case/proppants.py); empty: one proppant, dParticle and
     #: rhoParticle
     proppants: list[ProppantClass] = field(default_factory=list)
@@ -556,6 +559,7 @@ class Overrides:
         if self.end_time is not None:
             case.set("endTime", self.end_time)
             notes += _drop_overrides(case, ("endTime",), "--end-time")
+            notes += _cut_schedule(case, self.end_time)
             if "writeInterval" not in given:
                 notes += _lower_write_interval(case, self.end_time)
         if self.reynolds is not None:
@@ -571,6 +575,21 @@ def _drop_overrides(case: Case, names: tuple[str, ...], flag: str) -> list[str]:
     if not dropped:
         return []
     return [f"{flag} sets both methods: the case file's {', '.join(dropped)} no longer apply"]
+
+
+def _cut_schedule(case: Case, end_time: float) -> list[str]:
+    """--end-time may end a scheduled case early: the stages from it on do not happen."""
+    later = [s for s in case.stages if s.start >= end_time]
+    if not later:
+        return []
+    case.end_time_cuts_schedule = True
+    first = later[0]
+    named = f"stage '{first.name}'" if first.name else f"stage {case.stages.index(first) + 1}"
+    more = f" and {len(later) - 1} later" if len(later) > 1 else ""
+    return [
+        f"--end-time {end_time:g} s ends the run before {named} (from {first.start:g} s)"
+        f"{more}: not in this run"
+    ]
 
 
 def _lower_write_interval(case: Case, end_time: float) -> list[str]:

@@ -76,6 +76,7 @@ class Case(Protocol):
     parameters: dict[str, Any]
     ports: list[Port]
     stages: list[Any]  # harness.case.schedule.Stage
+    end_time_cuts_schedule: bool
     closed: bool
     periodic: bool
 

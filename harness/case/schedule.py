@@ -154,9 +154,10 @@ def check_stages(case: Case) -> None:
                 f"{where}: start = {stage.start:g} s must be after the stage before "
                 f"({stages[k - 1].start:g} s)"
             )
-        if stage.start >= end:
+        if stage.start >= end and not case.end_time_cuts_schedule:
             raise HarnessError(
-                f"{where}: start = {stage.start:g} s is not before endTime = {end:g} s"
+                f"{where}: start = {stage.start:g} s is not before endTime = {end:g} s "
+                "(to run only the stages before it, give --end-time)"
             )
         if k == 0 and stage.ramp:
             raise HarnessError(f"{where}: the first stage cannot ramp (there is nothing before)")
