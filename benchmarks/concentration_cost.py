@@ -8,7 +8,8 @@ the same mesh, same time step and number of steps, measured in one run (not a ti
 The stock case transports T with the inlet slurry velocity (Gauss vanLeer, PBiCGStab,
 tolerance 1e-12): scalarTransportFoam's whole work per step is one implicit scalar solve.
 Ours runs the same convection scheme by default (vanLeer, forward Euler; --scheme WENO5
-measures the paper default, WENO5 with SSP-RK3 and the bounds limiter).
+measures the paper default, WENO5 with SSPRK43 and the bounds limiter; --set
+timeIntegration=RK3 the former default).
 Per-step cost = the time loop's own timer (OpenFOAM's profiling, trigger `time.run()`) over
 its N steps, so start-up and mesh reading are left out (wall-time differences of whole runs
 were dominated by the start-up jitter of the 0.2 s stock run); both solvers run in
@@ -224,7 +225,8 @@ def main() -> None:
     case.set("endTime", args.end_time)
     case.set("writeInterval", args.end_time)
     case.set("convectionScheme", args.scheme)
-    case.set("timeIntegration", "RK3" if args.scheme == "WENO5" else "Euler")
+    if args.scheme != "WENO5":  # WENO5 runs the default Runge-Kutta scheme
+        case.set("timeIntegration", "Euler")
     for item in args.set:
         case.set(*parse_assignment(item))
     with tempfile.TemporaryDirectory(prefix="bench-") as tmp:
@@ -259,7 +261,7 @@ def main() -> None:
         "repeats": len(ours_runs),
         "ratio_per_run": [o / s for o, s in zip(ours_runs, stock_runs, strict=True)],
         # where our fastest run spent its time (pEqn: pressure, CEqn: concentration update, and
-        # of it CEqn::flux, ::settling, ::limiter and ::residual over all its RK3 stages;
+        # of it CEqn::flux, ::settling, ::limiter and ::residual over all its Runge-Kutta stages;
         # properties: viscosity and density; buoyancyRate: the sub-step check; balance: the
         # balance file's row)
         "concentrationTransportFoam_stage_s_per_step": stages,

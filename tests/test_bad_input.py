@@ -359,7 +359,7 @@ CASES: dict[str, tuple[Setup, int, str]] = {
     "weno-with-euler": (
         lambda t: ["run", *SMALL, "--set", "timeIntegration=Euler"],
         1,
-        "WENO5 needs timeIntegration RK3",
+        "WENO5 needs timeIntegration RK3 or SSPRK43",
     ),
     "unknown-scheme": (
         lambda t: ["run", *SMALL, "--set", "convectionScheme=linear"],

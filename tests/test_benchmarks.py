@@ -36,7 +36,8 @@ def test_concentration_benchmark_reports_a_ratio():
     stages = r["concentrationTransportFoam_stage_s_per_step"]
     step = {"buoyancyRate", "pEqn", "CEqn", "properties", "balance"}
     parts = {"CEqn::flux", "CEqn::settling", "CEqn::limiter", "CEqn::residual"}
-    assert set(stages) == step | parts
+    assert set(stages) == step | parts | {"pEqn::solve"}
+    assert 0.3 < stages["pEqn::solve"] / stages["pEqn"] <= 1.0  # the linear solver inside it
     assert 0.85 < sum(stages[s] for s in step) / r["concentrationTransportFoam_s_per_step"] <= 1.0
     # CEqn's parts are inside it (vanLeer + Euler here: no limiter work, but its section runs)
     assert 0.5 < sum(stages[s] for s in parts) / stages["CEqn"] <= 1.0

@@ -60,7 +60,7 @@ def test_weno5_order_check_passes_decomposed(tmp_path, toolchain):
     with ranks(2):
         result = advection.smooth_orders(tmp_path, "WENO5", (16, 32))
     assert result["order"] >= 4.5, result["rows"]
-    case_dir = next(tmp_path.glob("*N32/concentration"))
+    case_dir = next(tmp_path.glob("*-N32-*/concentration"))
     assert case_ranks(case_dir, toolchain) == 2
 
 

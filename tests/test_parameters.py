@@ -54,7 +54,8 @@ def broken_relation(relation) -> tuple[str, object, str]:
         bound = relation.bound(values)
         value = bound if relation.op == "<" else bound * (1.5 if relation.op == "<=" else 0.5)
         return relation.left, value, f"'{relation.left}'"
-    other = next(c for c in PARAMETERS[relation.required].choices if c != relation.required_value)
+    choices = PARAMETERS[relation.required].choices
+    other = next(c for c in choices if c not in relation.required_values)
     return relation.required, other, f"'{relation.name}'"
 
 

@@ -2,6 +2,7 @@
 boundedness and sharpness on a square wave, the boundary fallback, the paper case with
 WENO5 as its default (decomposed runs: test_parallel.py). Small meshes only."""
 
+import math
 import re
 import shutil
 
@@ -22,18 +23,18 @@ def _log(case_dir):
     return (case_dir / "log.concentrationTransportFoam").read_text()
 
 
-def test_paper_case_defaults_to_weno5_with_rk3():
+def test_paper_case_defaults_to_weno5_with_ssprk43():
     p = paper_case(1000).parameters
     assert p["convectionScheme"] == "WENO5"
-    assert p["timeIntegration"] == "RK3"
+    assert p["timeIntegration"] == "SSPRK43"
     assert p["boundedConvection"] == "auto"
-    assert p["maxCourant"] == 0.5
+    assert p["maxCourant"] == 0.6
 
 
 def test_weno5_with_forward_euler_is_refused():
     case = paper_case(1000)
     case.set("timeIntegration", "Euler")
-    with pytest.raises(Exception, match="WENO5 needs timeIntegration RK3"):
+    with pytest.raises(Exception, match="WENO5 needs timeIntegration RK3 or SSPRK43"):
         case.validate()
     case.set("convectionScheme", "vanLeer")
     case.validate()  # TVD schemes may still use forward Euler
@@ -119,7 +120,7 @@ def test_paper_case_mass_balance_with_weno5(tmp_path):
     assert r.passed, r.summary()
     log = (tmp_path / METHOD / "log.concentrationTransportFoam").read_text()
     assert (
-        "Convection: WENO5 (Gauss WENO5), SSP-RK3, bounded-flux limiter on with global "
+        "Convection: WENO5 (Gauss WENO5), SSP-RK(4,3), bounded-flux limiter on with global "
         "bounds [0, 0.6]"
     ) in log
     grid = read_grid(tmp_path / METHOD)
@@ -214,3 +215,21 @@ def test_cost_benchmark_reports_ratios_and_fronts():
     assert r["ratio_WENO5_to_vanLeer_Euler"] > 0
     end = r["results"]["WENO5+RK3+limiter"]["2"]
     assert end["bottom_front"] > 0 and "bank_height_max" in end
+
+
+def test_time_integrators_are_third_order(tmp_path, toolchain):
+    """The stage tables (sspRungeKutta.H) integrate to third order: on one mesh the error
+    against a run at a small Courant number falls about 8x per halving of the step
+    (measured: orders 2.5-2.9; a wrong stage weight gives 2 or less).
+    SSPRK43 (four stages of dt/2) runs to twice RK3's step in one sub-step, and at the same
+    step its error is about half of RK3's."""
+    rk43 = advection.temporal_order(tmp_path / "rk43", "SSPRK43", (1.6, 0.8, 0.4, 0.05))
+    rk3 = advection.temporal_order(tmp_path / "rk3", "RK3", (0.8, 0.4, 0.2, 0.05))
+    for rows in (rk43["rows"], rk3["rows"]):
+        assert all(row["order"] >= 2.4 for row in rows[1:]), rows
+        assert all(row["overshoot"] <= 1e-6 for row in rows), rows
+    # a step Courant number of 1.6 is one sub-step of SSPRK43 (maxCourant 1 per stage)
+    assert rk43["rows"][0]["steps"] == math.ceil(1.0 / (1.6 * (1 / 32) / 2))
+    e43 = rk43["rows"][1]["l1_error_vs_finest"]
+    e3 = rk3["rows"][0]["l1_error_vs_finest"]
+    assert e43 < 0.7 * e3, (rk43, rk3)

@@ -184,13 +184,13 @@ def header() -> str:
         "};",
         f"static const int nScalarRelations = {len(comparisons)};",
         "",
-        "//- name = value only with required = requiredValue",
+        "//- name = value only with required one of requiredValues (space-separated)",
         "struct choiceRequirement",
         "{",
         "    const char* name;",
         "    const char* value;",
         "    const char* required;",
-        "    const char* requiredValue;",
+        "    const char* requiredValues;",
         "    const char* why;",
         "};",
         "",
@@ -199,7 +199,7 @@ def header() -> str:
     ]
     lines += [
         f"    {{{_cxx_string(r.name)}, {_cxx_string(r.value)}, "
-        f"{_cxx_string(r.required)}, {_cxx_string(r.required_value)}, "
+        f"{_cxx_string(r.required)}, {_cxx_string(' '.join(r.required_values))}, "
         f"{_cxx_string(r.why)}}},"
         for r in implications
     ]

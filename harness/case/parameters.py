@@ -552,11 +552,13 @@ PARAMETERS: dict[str, Spec] = _specs(
     ),
     Spec(
         "maxCourant",
-        0.5,
+        0.6,
         "",
-        "concentration Courant limit, sub-cycled above (OpenFOAM's "
-        "cell sense 0.5 sum|phi| dt/V; 0.5 is safe for WENO5 + SSP-RK3, 1 is the bound of "
-        "the limiter's upwind step)",
+        "concentration Courant limit of each forward-Euler stage of the explicit update, "
+        "sub-cycled above (OpenFOAM's cell sense 0.5 sum|phi| dt/V; a step of RK3 or Euler "
+        "is one such stage, one of SSPRK43 two: it runs to twice this). Linear WENO5 is "
+        "stable to a step Courant number of 1.74 with SSPRK43 and 1.43 with RK3: the "
+        "default 0.6 is 69 % and 42 % of those; 1 is the bound of the limiter's upwind step",
         "numerics",
         1e-3,
         1.0,
@@ -571,12 +573,14 @@ PARAMETERS: dict[str, Spec] = _specs(
     ),
     Spec(
         "timeIntegration",
-        "RK3",
+        "SSPRK43",
         "",
-        "explicit concentration update: SSP Runge-Kutta 3 "
-        "(WENO5 needs it) or forward Euler (TVD schemes)",
+        "explicit concentration update: SSP Runge-Kutta 3 (Shu-Osher, three stages of dt), "
+        "SSPRK43 (four stages of dt/2, third order: twice RK3's step at the same stage "
+        "Courant number, 2/3 of its cost) or forward Euler (TVD schemes; WENO5 needs one of "
+        "the Runge-Kutta schemes)",
         "numerics",
-        choices=("RK3", "Euler"),
+        choices=("RK3", "SSPRK43", "Euler"),
         solver_enum=True,
     ),
     Spec(
@@ -637,24 +641,24 @@ class Relation:
 
 @dataclass(frozen=True)
 class Requires:
-    """A choice that needs another: name = value only with required = required_value."""
+    """A choice that needs another: name = value only with required one of required_values."""
 
     name: str
     value: str
     required: str
-    required_value: str
+    required_values: tuple[str, ...]
     why: str
 
     def applies(self, methods: tuple[str, ...]) -> bool:
         return True
 
     def holds(self, values: dict[str, Value]) -> bool:
-        return values[self.name] != self.value or values[self.required] == self.required_value
+        return values[self.name] != self.value or values[self.required] in self.required_values
 
     def message(self, values: dict[str, Value]) -> str:
         return (
             f"parameter '{self.name}' = {self.value} needs {self.required} "
-            f"{self.required_value} ({self.why}), not {values[self.required]}"
+            f"{' or '.join(self.required_values)} ({self.why}), not {values[self.required]}"
         )
 
 
@@ -693,8 +697,8 @@ RELATIONS: tuple[Relation | Requires, ...] = (
         "convectionScheme",
         "WENO5",
         "timeIntegration",
-        "RK3",
-        "SSP Runge-Kutta 3; forward Euler is unstable with WENO5",
+        ("RK3", "SSPRK43"),
+        "an SSP Runge-Kutta scheme; forward Euler is unstable with WENO5",
     ),
 )
 

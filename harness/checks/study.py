@@ -180,8 +180,8 @@ def grid_study(
     return refinement_study(cases, ratios[0], spatial_orders(), out_dir, quiet, watchdog, methods)
 
 
-#: Time integration: the concentration update is SSP-RK3, MP-PIC's fluid and parcels
-#: first-order implicit Euler.
+#: Time integration: the concentration update is third order (SSPRK43 or RK3), MP-PIC's
+#: fluid and parcels first-order implicit Euler.
 TIME_ORDER = {"concentration": 3.0, "mppic": 1.0, "difference": 1.0}
 
 

@@ -4,14 +4,15 @@
 // Concentration (Eq. 2): d(C w)/dt + div(C w u_p) = 0, with the particle flux
 // = C phiS (scheme div(phiS,C)) + the Godunov Kynch settling flux.
 // Explicit, sub-cycled on Courant (OpenFOAM's cell sense, 0.5 sum|phi| dt/V,
-// settling waves included; maxCourant 0.5 by default): forward Euler (TVD for
-// TVD schemes at Courant <= 0.5) or the three-stage SSP Runge-Kutta of Shu &
-// Osher (1988), which WENO5 needs (forced with WENO5). With boundedConvection
-// (auto: on for WENO5) every stage's flux is limited toward first-order
-// upwind so that the stage, a forward-Euler step, stays within the global
-// bounds [CLower, CUpper] (boundedFluxLimiter.H); the RK3 stages are convex
-// combinations of such steps, so the step stays within them too. The
-// upwind step the limiter falls back to is bounded for Courant <= 1.
+// settling waves included; maxCourant, 0.5 by default, bounds each
+// forward-Euler stage): forward Euler (TVD for TVD schemes at Courant <= 0.5)
+// or an SSP Runge-Kutta scheme (sspRungeKutta.H: RK3, SSPRK43), which WENO5
+// needs. With boundedConvection (auto: on for WENO5) every stage's flux is
+// limited toward first-order upwind so that the stage, a forward-Euler step,
+// stays within the global bounds [CLower, CUpper] (boundedFluxLimiter.H); the
+// Runge-Kutta stages are convex combinations of such steps, so the step stays
+// within them too. The upwind step the limiter falls back to is bounded for
+// a stage Courant number <= 1.
 // With proppant classes every class's field is advanced so, side by side:
 // its own settling flux (multiClassSettling), one limiting factor per face
 // for all of them and their total (limitFluxesToBounds); C is their sum.
@@ -25,7 +26,13 @@
     }
     // (stepDt: this part of the time step, buoyancySubSteps.H)
     const scalar CoNum = 0.5*gMax(sumPhi/capacity)*stepDt;
-    const label nSub = max(1, label(std::ceil(CoNum/controls.maxCourant())));
+    // maxCourant bounds each forward-Euler stage (sspRungeKutta.H)
+    const sspRungeKutta integrator(controls.timeIntegration());
+    const label nSub = max
+    (
+        1,
+        label(std::ceil(CoNum/integrator.stepCourant(controls.maxCourant())))
+    );
     const scalar dt = stepDt/nSub;
 
     // Faces the bounded-flux limiter touched in this step.
@@ -77,7 +84,9 @@
             phiLow.set(i, new surfaceScalarField(io("phiLow"), mesh, zeroFlux));
         }
     }
-    auto residuals = [&](const scalar weight)
+    // h: the stage's forward-Euler step, weight: its share of the step's
+    // net change (sspRungeKutta.H)
+    auto residuals = [&](const scalar h, const scalar weight)
     {
         addProfiling(CEqnFlux, "concentrationTransport::CEqn::flux");
         forAll(transported, i)
@@ -119,18 +128,18 @@
         addProfiling(CEqnLimiter, "concentrationTransport::CEqn::limiter");
         if (bounded)
         {
-            // Each call is one forward-Euler step of size dt from the stage
-            // values (every SSP-RK3 stage is): limit toward upwind + the
-            // same settling flux.
+            // Each call is one forward-Euler step of size h from the stage
+            // values (every SSP Runge-Kutta stage is): limit toward upwind +
+            // the same settling flux.
             nLimitedFaces +=
                 classSettling
               ? limitFluxesToBounds
                 (
-                    phiC, phiLow, transported, C, capacity, dt, CLower, CUpper
+                    phiC, phiLow, transported, C, capacity, h, CLower, CUpper
                 )
               : limitFluxToBounds
                 (
-                    phiC[0], phiLow[0], C, capacity, dt, CLower, CUpper
+                    phiC[0], phiLow[0], C, capacity, h, CLower, CUpper
                 );
         }
         endProfiling(CEqnLimiter);
@@ -168,30 +177,24 @@
         return R;
     };
 
-    // C = a C0 + b (C - dt R(C)) for every transported field: forward Euler
-    // (a = 0, b = 1) and the SSP Runge-Kutta stages, in place on the cell
-    // values; then the classes' total.
-    auto stage = [&]
-    (
-        const List<scalarField>* C0,
-        const scalar a,
-        const scalar b,
-        const scalar weight
-    )
+    // C = a C0 + b (C - c dt R(C)) for every transported field, in place on
+    // the cell values (sspRungeKutta.H); then the classes' total.
+    auto stage = [&](const List<scalarField>& C0, const sspStage& st)
     {
-        const List<scalarField> R(residuals(weight));
+        const scalar h = st.c*dt;
+        const List<scalarField> R(residuals(h, st.w));
         forAll(transported, k)
         {
             const scalarField& Rk = R[k];
             scalarField& Ci = transported[k].primitiveFieldRef();
-            if (C0)
+            if (st.a != 0)
             {
-                const scalarField& C0k = (*C0)[k];
-                forAll(Ci, i) { Ci[i] = a*C0k[i] + b*(Ci[i] - dt*Rk[i]); }
+                const scalarField& C0k = C0[k];
+                forAll(Ci, i) { Ci[i] = st.a*C0k[i] + st.b*(Ci[i] - h*Rk[i]); }
             }
             else
             {
-                forAll(Ci, i) { Ci[i] -= dt*Rk[i]; }
+                forAll(Ci, i) { Ci[i] = st.b*(Ci[i] - h*Rk[i]); }
             }
             transported[k].correctBoundaryConditions();
         }
@@ -201,21 +204,20 @@
         }
     };
 
+    List<scalarField> C0(nFields);
     for (label sub = 0; sub < nSub; ++sub)
     {
-        if (!controls.rungeKutta3())
+        if (integrator.needsStartValue())
         {
-            stage(nullptr, 0, 1, 1.0);
-            continue;
+            forAll(transported, k)
+            {
+                C0[k] = transported[k].primitiveField();
+            }
         }
-        List<scalarField> C0(nFields);
-        forAll(transported, k)
+        for (label k = 0; k < integrator.size(); ++k)
         {
-            C0[k] = transported[k].primitiveField();
+            stage(C0, integrator[k]);
         }
-        stage(&C0, 0, 1, 1.0/6.0);
-        stage(&C0, 0.75, 0.25, 1.0/6.0);
-        stage(&C0, 1.0/3.0, 2.0/3.0, 2.0/3.0);
     }
 
     Pstream::listCombineGather(patchFlux, plusEqOp<scalar>());

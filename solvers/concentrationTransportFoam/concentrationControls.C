@@ -38,7 +38,7 @@ Foam::concentrationControls::concentrationControls
       : Pair<scalar>(0, 0)
     ),
     WENO5_(false),
-    rungeKutta3_(false),
+    timeIntegration_(sspRungeKutta::scheme::RK3),
     pressureControls_(mesh.solutionDict().subDict("concentrationTransport")),
     fullSolveAboveResidual_
     (
@@ -65,19 +65,31 @@ Foam::concentrationControls::concentrationControls
     convectionScheme_ = scheme.str();
 
     // A fifth-order upwind-biased reconstruction is unstable with forward
-    // Euler: WENO5 always runs with SSP-RK3.
+    // Euler: WENO5 runs with one of the SSP Runge-Kutta schemes.
     const timeIntegrationType timeIntegration
     (
         timeIntegrationNames().get("timeIntegration", caseParameters)
     );
-    if (WENO5_ && timeIntegration != timeIntegrationType::RK3)
+    switch (timeIntegration)
+    {
+        case timeIntegrationType::EULER:
+            timeIntegration_ = sspRungeKutta::scheme::EULER;
+            break;
+        case timeIntegrationType::SSPRK43:
+            timeIntegration_ = sspRungeKutta::scheme::SSPRK43;
+            break;
+        default:
+            timeIntegration_ = sspRungeKutta::scheme::RK3;
+            break;
+    }
+    if (WENO5_ && timeIntegration_ == sspRungeKutta::scheme::EULER)
     {
         WarningInFunction
-            << "div(phiS,C) is WENO5, which needs SSP Runge-Kutta 3: "
+            << "div(phiS,C) is WENO5, which needs a Runge-Kutta scheme: "
             << "timeIntegration " << timeIntegrationNames()[timeIntegration]
             << " replaced by RK3" << endl;
+        timeIntegration_ = sspRungeKutta::scheme::RK3;
     }
-    rungeKutta3_ = timeIntegration == timeIntegrationType::RK3 || WENO5_;
 
     if (pressureExtrapolationOrder_ < 0 || pressureExtrapolationOrder_ > 2)
     {
@@ -133,7 +145,14 @@ void Foam::concentrationControls::report(const Pair<scalar>& bounds) const
 {
     Info<< "Convection: " << (WENO5_ ? "WENO5" : "div(phiS,C)")
         << " (" << convectionScheme_.c_str() << ")"
-        << ", " << (rungeKutta3_ ? "SSP-RK3" : "forward Euler")
+        << ", "
+        << (
+               timeIntegration_ == sspRungeKutta::scheme::EULER
+             ? "forward Euler"
+             : timeIntegration_ == sspRungeKutta::scheme::RK3
+             ? "SSP-RK3"
+             : "SSP-RK(4,3)"
+           )
         << ", bounded-flux limiter " << (boundedConvection() ? "on" : "off");
     if (boundedConvection())
     {

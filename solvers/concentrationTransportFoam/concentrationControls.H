@@ -14,10 +14,10 @@ Description
       maxCourant, timeIntegration, flowModel and boundedConvection (parsed
       with the registry's Enum tables), convectionBounds (optional, not a
       registry entry: verification cases give the limiter's bounds);
-    - system/fvSchemes: whether div(phiS,C) is WENO5, which needs SSP-RK3
-      (a hand-edited timeIntegration Euler is replaced, with a warning,
-      rather than run unstable) and switches the bounded-flux limiter on
-      under boundedConvection auto;
+    - system/fvSchemes: whether div(phiS,C) is WENO5, which needs an SSP
+      Runge-Kutta scheme (a hand-edited timeIntegration Euler is replaced
+      by RK3, with a warning, rather than run unstable) and switches the
+      bounded-flux limiter on under boundedConvection auto;
     - system/fvSolution, subdictionary concentrationTransport: the pressure
       convergence rules (fullSolveAboveResidual, maxFinalResidual,
       pressureExtrapolationOrder 0, 1 or 2) and the reference cell.
@@ -34,6 +34,7 @@ SourceFiles
 #include "Pair.H"
 #include "Switch.H"
 #include "proppantParameterRegistry.H"
+#include "sspRungeKutta.H"
 
 namespace Foam
 {
@@ -60,7 +61,7 @@ class concentrationControls
         //- div(phiS,C) as written, for the log
         std::string convectionScheme_;
 
-        bool rungeKutta3_;
+        sspRungeKutta::scheme timeIntegration_;
 
     // fvSolution concentrationTransport
 
@@ -91,12 +92,17 @@ public:
 
     // Concentration update
 
-        //- Courant limit of the explicit update (sub-cycled above)
+        //- Courant limit of each forward-Euler stage of the explicit
+        //  update (sub-cycled above)
         scalar maxCourant() const { return maxCourant_; }
         scalar maxBuoyancyNumber() const { return maxBuoyancyNumber_; }
 
-        //- Three-stage SSP Runge-Kutta (else forward Euler)
-        bool rungeKutta3() const { return rungeKutta3_; }
+        //- The explicit time integrator: forward Euler, SSP-RK3 or
+        //  SSP-RK(4,3)
+        sspRungeKutta timeIntegration() const
+        {
+            return sspRungeKutta(timeIntegration_);
+        }
 
         //- Limit each stage's flux toward upwind to stay within bounds
         bool boundedConvection() const;

@@ -21,8 +21,9 @@ Description
       3. concentration (Eq. 2) with particle flux = C phiS (convection
          scheme from fvSchemes, div(phiS,C)) plus the Godunov face flux of
          the Kynch settling flux C (1 - C) v(C) (kynchSettlingFlux), advanced
-         by the three-stage SSP Runge-Kutta scheme (or forward Euler for TVD
-         schemes), sub-cycled to keep the Courant number below maxCourant.
+         by an SSP Runge-Kutta scheme (RK3, SSPRK43; or forward Euler for TVD
+         schemes), sub-cycled to keep each stage's Courant number below
+         maxCourant.
          The default scheme is WENO5 (library proppantModels, convection/)
          with the global-bounds flux limiter (boundedFluxLimiter).
 
@@ -38,10 +39,11 @@ Description
     postProcessing/proppantBalance/0/proppantBalance.dat.
 
     With `profiling { active true; }` in controlDict, <time>/uniform/profiling
-    gives the time of the stages buoyancyRate (the sub-step check), pEqn,
-    CEqn, properties and balance (the balance file's row), and of CEqn's
-    parts in all its RK3 stages: flux (the scheme's and upwind's face
-    fluxes), settling, limiter and residual.
+    gives the time of the stages buoyancyRate (the sub-step check), pEqn (and
+    of it solve, the linear solver), CEqn, properties and balance (the
+    balance file's row), and of CEqn's parts in all its Runge-Kutta stages:
+    flux (the scheme's and upwind's face fluxes), settling, limiter and
+    residual.
 
 \*---------------------------------------------------------------------------*/
 

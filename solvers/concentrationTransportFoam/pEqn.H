@@ -113,6 +113,7 @@
     {
         solverControls.set("maxIter", 100);
     }
+    addProfiling(pEqnSolve, "concentrationTransport::pEqn::solve");
     const SolverPerformance<scalar> sp(pEqn.solve(solverControls));
     p_rghLastInitialResidual = sp.initialResidual();
     if (!sp.converged())
@@ -123,6 +124,7 @@
     {
         pEqn.solve(mesh.solver(p_rgh.select(true)));
     }
+    endProfiling(pEqnSolve);
 
     phiS = phig - pEqn.flux();
 

@@ -5,7 +5,8 @@ and front width on a square wave.
 Cases: the concentration solver with `flowModel prescribed` (phiS from the initial Us, no
 pressure solve), settling and the viscosity contrast off, a periodic unit square (cyclic
 left/right, top/bottom) of N x N cells, velocity (u, u) with u = 1 m/s, one period (t = 1 s:
-the exact solution is the initial field again), SSP-RK3.
+the exact solution is the initial field again), the default time integration (SSPRK43;
+`time_integration` picks another).
 
 - Smooth: C = 0.3 + 0.2 sin(2 pi x) sin(2 pi y), written by the renderer into 0.orig/C
   (Case.initial_fields; setFields then leaves C alone) as POINT values at the cell centres
@@ -13,9 +14,9 @@ the exact solution is the initial field again), SSP-RK3.
   WENO of Shu & Osher, fifth order in 2D), on N = 16, 32, 64,
   128. L1 error = mean |C(T) - C(0)| over the cells; order between successive grids
   log2(e(N)/e(2N)); `measured` is the order of the two finest grids.
-  Time step: SSP-RK3 is third order in time, so at one fixed Courant number its O(dt^3)
-  error hides any fifth-order spatial error on fine grids (measured: WENO5 at a fixed
-  Courant number 0.5 gives order 3). As in Jiang & Shu (1996) the time step shrinks like
+  Time step: SSPRK43 and SSP-RK3 are third order in time, so at one fixed Courant number its O(dt^3)
+  error hides any fifth-order spatial error on fine grids (measured with RK3: WENO5 at a
+  fixed Courant number 0.5 gives order 3). As in Jiang & Shu (1996) the time step shrinks like
   h^(5/3): Courant number (OpenFOAM's cell sense, 0.5 sum|phi| dt / V = 2 u dt / h here)
   0.5 on the coarsest grid and 0.5 (N0/N)^(2/3) on the others, for every scheme. For WENO5
   the details also give the same grids at Courant 0.5 throughout (`smooth_fixed_courant`).
@@ -42,6 +43,7 @@ from typing import Any
 import numpy as np
 
 from ...case.case import Case
+from ...case.parameters import PARAMETERS
 from ...errors import HarnessError
 from ...results.fields import read_field, read_grid, time_names
 from ...run.pipeline import prepare_case, run_one
@@ -56,6 +58,7 @@ COURANT = 0.5
 VELOCITY = 1.0
 MAX_OVERSHOOT = 1e-6
 SQUARE_HIGH = 0.5
+DEFAULT_TIME_INTEGRATION = str(PARAMETERS["timeIntegration"].default)
 
 
 @dataclass(frozen=True)
@@ -89,6 +92,7 @@ def advection_case(
     courant: float,
     bounded: str = "auto",
     bounds: tuple[float, float] | None = None,
+    time_integration: str = DEFAULT_TIME_INTEGRATION,
 ) -> tuple[Case, int]:
     """The periodic advection case on n x n cells, one period, at the given Courant number;
     bounds: those of the profile (not of its samples at the cell centres, which a moving
@@ -108,7 +112,7 @@ def advection_case(
         ("slurryViscosity", False),
         ("flowModel", "prescribed"),
         ("convectionScheme", scheme),
-        ("timeIntegration", "RK3"),
+        ("timeIntegration", time_integration),
         ("boundedConvection", bounded),
         ("initialConcentration", 0.0),
         ("deltaT", dt),
@@ -128,11 +132,16 @@ def run_advection(
     courant: float,
     bounded: str = "auto",
     watchdog: float = 300.0,
+    time_integration: str = DEFAULT_TIME_INTEGRATION,
 ) -> dict[str, Any]:
     """Render, initialise C (point values at the cell centres) and Us = (u, u), run one
     period; return the initial and final fields and the solver log."""
-    case, steps = advection_case(n, scheme, courant, bounded, profile.bounds)
-    case_dir = Path(workdir) / f"{profile.name}-{scheme}-{bounded}-N{n}" / "concentration"
+    case, steps = advection_case(n, scheme, courant, bounded, profile.bounds, time_integration)
+    case_dir = (
+        Path(workdir)
+        / f"{profile.name}-{scheme}-{bounded}-{time_integration}-N{n}-Co{courant:g}"
+        / "concentration"
+    )
     xc = (np.arange(n) + 0.5) / n
     X, Y = np.meshgrid(xc, xc)  # cell = ix + n iy
     c0 = profile(X, Y).ravel()
@@ -196,6 +205,42 @@ def smooth_orders(
     return {"rows": rows, "order": rows[-1]["order"] if len(rows) > 1 else math.nan}
 
 
+def temporal_order(
+    workdir: Path,
+    time_integration: str,
+    courants: tuple[float, ...],
+    n: int = 32,
+    scheme: str = "WENO5",
+) -> dict[str, Any]:
+    """The time integrator's own order: the smooth profile on one n x n mesh at the step
+    Courant numbers `courants` (decreasing; one sub-step a step while a step's Courant
+    number is within maxCourant, 1 here, times the scheme's SSP coefficient: 1 for RK3, 2
+    for SSPRK43), the error of each run against the run at the last, smallest one, which
+    has the same spatial error; the order between successive Courant numbers is
+    log(e1/e2)/log(Co1/Co2)."""
+    runs = [
+        run_advection(
+            Path(workdir), n, scheme, smooth_profile, co, time_integration=time_integration
+        )
+        for co in courants
+    ]
+    reference = runs[-1]["c"]
+    rows = [
+        {
+            "courant": co,
+            "steps": r["steps"],
+            "l1_error_vs_finest": float(np.mean(np.abs(r["c"] - reference))),
+            "overshoot": overshoot(r["c"], 0.1, 0.5),
+        }
+        for co, r in zip(courants[:-1], runs[:-1], strict=True)
+    ]
+    for a, b in itertools.pairwise(rows):
+        b["order"] = math.log(a["l1_error_vs_finest"] / b["l1_error_vs_finest"]) / math.log(
+            a["courant"] / b["courant"]
+        )
+    return {"time_integration": time_integration, "cells": n, "rows": rows}
+
+
 def square_wave(
     workdir: Path,
     scheme: str,
@@ -241,6 +286,7 @@ def run(
         "period": 1.0,
         "time_step": "Courant 0.5 (N0/N)^(2/3): dt ~ h^(5/3) so that RK3's O(dt^3) "
         "error does not mask the spatial order",
+        "time_integration": DEFAULT_TIME_INTEGRATION,
         "tolerance_kind": "one-sided: order >= expected - tolerance*expected",
     }
     expected = EXPECTED_ORDER[scheme]

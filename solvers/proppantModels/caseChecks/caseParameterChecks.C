@@ -196,13 +196,20 @@ void checkRequirement(const dictionary& dict, const choiceRequirement& r)
         return;
     }
     const std::string other(joined(dict, r.required));
-    if (other != r.requiredValue)
+    const auto allowed = stringOps::splitSpace(std::string(r.requiredValues));
+    std::string listed;
+    for (const auto& value : allowed)
     {
-        FatalIOErrorInFunction(entryTokens(dict, r.name))
-            << "Parameter '" << r.name << "' = " << r.value << " needs "
-            << r.required << ' ' << r.requiredValue << " (" << r.why
-            << "), not " << other.c_str() << exit(FatalIOError);
+        if (value.str() == other)
+        {
+            return;
+        }
+        listed += (listed.empty() ? "" : " or ") + value.str();
     }
+    FatalIOErrorInFunction(entryTokens(dict, r.name))
+        << "Parameter '" << r.name << "' = " << r.value << " needs "
+        << r.required << ' ' << listed.c_str() << " (" << r.why
+        << "), not " << other.c_str() << exit(FatalIOError);
 }
 
 } // End anonymous namespace

@@ -102,26 +102,26 @@ void visitFaceValues
         const label P = own[facei];
         const label N = nei[facei];
         const WENO5Stencil::faceStencil& s = sI[facei];
-        // Most faces have the whole stencil on the upwind side: no checks
-        if (f >= 0 && s[0] >= 0 && s[1] >= 0 && s[2] >= 0)
+        // The stencil from the upwind side (mirrored against the flux)
+        const bool fromOwner = f >= 0;
+        const label up = fromOwner ? P : N;
+        const label down = fromOwner ? N : P;
+        const label far = fromOwner ? s[0] : s[3];
+        const label behind = fromOwner ? s[1] : s[2];
+        const label ahead = fromOwner ? s[2] : s[1];
+        // Most faces have the whole stencil: one call site, so that the
+        // compiler inlines it and overlaps consecutive faces
+        if (far >= 0 && behind >= 0 && ahead >= 0)
         {
             visit
             (
-                -1, facei, C[P],
-                WENO5::fullStencilValue(C[s[0]], C[s[1]], C[P], C[N], C[s[2]])
-            );
-        }
-        else if (f < 0 && s[1] >= 0 && s[2] >= 0 && s[3] >= 0)
-        {
-            visit
-            (
-                -1, facei, C[N],
-                WENO5::fullStencilValue(C[s[3]], C[s[2]], C[N], C[P], C[s[1]])
+                -1, facei, C[up],
+                WENO5::fullStencilValue(C[far], C[behind], C[up], C[down], C[ahead])
             );
         }
         else
         {
-            visit(-1, facei, f >= 0 ? C[P] : C[N], faceValue(f, P, N, s));
+            visit(-1, facei, C[up], faceValue(f, P, N, s));
         }
     }
 
