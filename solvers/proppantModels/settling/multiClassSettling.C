@@ -107,7 +107,6 @@ void Foam::multiClassSettling::slipsBy
     }
     const scalar alphaf = 1 - C;
     const scalar rhoSlurry = mixture_.rhoFluid()*alphaf + rhoSolids;
-    const scalar mu = mixture_.muFluid();
     forAll(classes_, i)
     {
         const proppantClosures& k = classes_[i];
