@@ -121,7 +121,7 @@ def test_paper_case_mass_balance_with_weno5(tmp_path):
     log = (tmp_path / METHOD / "log.concentrationTransportFoam").read_text()
     assert (
         "Convection: WENO5 (Gauss WENO5), SSP-RK(4,3), bounded-flux limiter on with global "
-        "bounds [0, 0.6]"
+        "bounds [0, 0.6]; stages at Courant <= 0.6;"
     ) in log
     grid = read_grid(tmp_path / METHOD)
     c = read_field(tmp_path / METHOD, time_names(tmp_path / METHOD)[-1], "C", grid)
@@ -233,3 +233,16 @@ def test_time_integrators_are_third_order(tmp_path, toolchain):
     e43 = rk43["rows"][1]["l1_error_vs_finest"]
     e3 = rk3["rows"][0]["l1_error_vs_finest"]
     assert e43 < 0.7 * e3, (rk43, rk3)
+
+
+def test_a_tvd_scheme_without_the_limiter_keeps_its_stages_at_its_tvd_bound(tmp_path, toolchain):
+    """vanLeer with forward Euler is TVD only to a stage Courant number of 0.5: at a step of
+    0.9 with maxCourant 1 the solver splits it in two (unsplit, the square wave blew up to
+    C = -27 ... 26 and the run died)."""
+    r = advection.run_advection(
+        tmp_path, 32, "vanLeer", advection.square_profile, 0.9, time_integration="Euler"
+    )
+    log = _log(r["case_dir"])
+    assert "stages at Courant <= 0.5;" in log
+    assert re.findall(r"sub-steps (\d+)", log)[-1] == "2"
+    assert advection.overshoot(r["c"], 0.0, advection.SQUARE_HIGH) <= 1e-9

@@ -558,7 +558,9 @@ PARAMETERS: dict[str, Spec] = _specs(
         "sub-cycled above (OpenFOAM's cell sense 0.5 sum|phi| dt/V; a step of RK3 or Euler "
         "is one such stage, one of SSPRK43 two: it runs to twice this). Linear WENO5 is "
         "stable to a step Courant number of 1.74 with SSPRK43 and 1.43 with RK3: the "
-        "default 0.6 is 69 % and 42 % of those; 1 is the bound of the limiter's upwind step",
+        "default 0.6 is 69 % and 42 % of those; 1 is the bound of the limiter's upwind step. "
+        "A TVD scheme other than upwind without the limiter runs its stages at 0.5 at most "
+        "(its TVD bound)",
         "numerics",
         1e-3,
         1.0,

@@ -31,7 +31,7 @@
     const label nSub = max
     (
         1,
-        label(std::ceil(CoNum/integrator.stepCourant(controls.maxCourant())))
+        label(std::ceil(CoNum/integrator.stepCourant(controls.stageCourant())))
     );
     const scalar dt = stepDt/nSub;
 

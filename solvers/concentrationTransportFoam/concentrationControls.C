@@ -38,6 +38,7 @@ Foam::concentrationControls::concentrationControls
       : Pair<scalar>(0, 0)
     ),
     WENO5_(false),
+    upwind_(false),
     timeIntegration_(sspRungeKutta::scheme::RK3),
     pressureControls_(mesh.solutionDict().subDict("concentrationTransport")),
     fullSolveAboveResidual_
@@ -59,6 +60,10 @@ Foam::concentrationControls::concentrationControls
         if (divC[i].isWord() && divC[i].wordToken() == "WENO5")
         {
             WENO5_ = true;
+        }
+        if (divC[i].isWord() && divC[i].wordToken() == "upwind")
+        {
+            upwind_ = true;
         }
         scheme << (i ? " " : "") << divC[i];
     }
@@ -107,6 +112,16 @@ bool Foam::concentrationControls::boundedConvection() const
     return
         boundedConvectionMode_ == boundedConvectionType::ON
      || (boundedConvectionMode_ == boundedConvectionType::AUTO && WENO5_);
+}
+
+
+Foam::scalar Foam::concentrationControls::stageCourant() const
+{
+    if (WENO5_ || upwind_ || boundedConvection())
+    {
+        return maxCourant_;
+    }
+    return min(maxCourant_, 0.5);
 }
 
 
@@ -159,7 +174,8 @@ void Foam::concentrationControls::report(const Pair<scalar>& bounds) const
         Info<< " with global bounds [" << bounds.first() << ", "
             << bounds.second() << "]";
     }
-    Info<< "; flow " << flowModelNames()[flowModel_] << nl << endl;
+    Info<< "; stages at Courant <= " << stageCourant()
+        << "; flow " << flowModelNames()[flowModel_] << nl << endl;
 }
 
 

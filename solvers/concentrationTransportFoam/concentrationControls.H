@@ -58,6 +58,9 @@ class concentrationControls
         //- div(phiS,C) is WENO5
         bool WENO5_;
 
+        //- div(phiS,C) is first-order upwind
+        bool upwind_;
+
         //- div(phiS,C) as written, for the log
         std::string convectionScheme_;
 
@@ -93,8 +96,10 @@ public:
     // Concentration update
 
         //- Courant limit of each forward-Euler stage of the explicit
-        //  update (sub-cycled above)
-        scalar maxCourant() const { return maxCourant_; }
+        //  update (sub-cycled above): maxCourant, and at most 0.5 for a
+        //  TVD scheme without the bounded-flux limiter (the TVD bound of a
+        //  flux-limited forward-Euler step; upwind is monotone to 1)
+        scalar stageCourant() const;
         scalar maxBuoyancyNumber() const { return maxBuoyancyNumber_; }
 
         //- The explicit time integrator: forward Euler, SSP-RK3 or
