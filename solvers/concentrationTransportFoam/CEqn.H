@@ -4,8 +4,9 @@
 // Concentration (Eq. 2): d(C w)/dt + div(C w u_p) = 0, with the particle flux
 // = C phiS (scheme div(phiS,C)) + the Godunov Kynch settling flux.
 // Explicit, sub-cycled on Courant (OpenFOAM's cell sense, 0.5 sum|phi| dt/V,
-// settling waves included; maxCourant, 0.5 by default, bounds each
-// forward-Euler stage): forward Euler (TVD for TVD schemes at Courant <= 0.5)
+// settling waves included; maxCourant, 0.6 by default, bounds each
+// forward-Euler stage, at most 0.5 for a TVD scheme without the limiter,
+// concentrationControls::stageCourant): forward Euler (TVD for TVD schemes)
 // or an SSP Runge-Kutta scheme (sspRungeKutta.H: RK3, SSPRK43), which WENO5
 // needs. With boundedConvection (auto: on for WENO5) every stage's flux is
 // limited toward first-order upwind so that the stage, a forward-Euler step,

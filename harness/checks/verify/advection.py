@@ -14,9 +14,10 @@ the exact solution is the initial field again), the default time integration (SS
   WENO of Shu & Osher, fifth order in 2D), on N = 16, 32, 64,
   128. L1 error = mean |C(T) - C(0)| over the cells; order between successive grids
   log2(e(N)/e(2N)); `measured` is the order of the two finest grids.
-  Time step: SSPRK43 and SSP-RK3 are third order in time, so at one fixed Courant number its O(dt^3)
-  error hides any fifth-order spatial error on fine grids (measured with RK3: WENO5 at a
-  fixed Courant number 0.5 gives order 3). As in Jiang & Shu (1996) the time step shrinks like
+  Time step: SSPRK43 and SSP-RK3 are third order in time, so at one fixed Courant number
+  their O(dt^3) error hides any fifth-order spatial error on fine grids (WENO5 at a fixed
+  Courant number 0.5: orders 4.59, 3.94, 3.32 with SSPRK43, 4.30, 3.53, 3.17 with RK3). As
+  in Jiang & Shu (1996) the time step shrinks like
   h^(5/3): Courant number (OpenFOAM's cell sense, 0.5 sum|phi| dt / V = 2 u dt / h here)
   0.5 on the coarsest grid and 0.5 (N0/N)^(2/3) on the others, for every scheme. For WENO5
   the details also give the same grids at Courant 0.5 throughout (`smooth_fixed_courant`).
