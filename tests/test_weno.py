@@ -223,16 +223,24 @@ def test_time_integrators_are_third_order(tmp_path, toolchain):
     (measured: orders 2.5-2.9; a wrong stage weight gives 2 or less).
     SSPRK43 (four stages of dt/2) runs to twice RK3's step in one sub-step, and at the same
     step its error is about half of RK3's."""
-    rk43 = advection.temporal_order(tmp_path / "rk43", "SSPRK43", (1.6, 0.8, 0.4, 0.05))
+    rk43 = advection.temporal_order(tmp_path / "rk43", "SSPRK43", (1.5, 0.75, 0.375, 0.05))
     rk3 = advection.temporal_order(tmp_path / "rk3", "RK3", (0.8, 0.4, 0.2, 0.05))
     for rows in (rk43["rows"], rk3["rows"]):
         assert all(row["order"] >= 2.4 for row in rows[1:]), rows
         assert all(row["overshoot"] <= 1e-6 for row in rows), rows
-    # a step Courant number of 1.6 is one sub-step of SSPRK43 (maxCourant 1 per stage)
-    assert rk43["rows"][0]["steps"] == math.ceil(1.0 / (1.6 * (1 / 32) / 2))
+    # a step Courant number of 1.5 is one sub-step of SSPRK43
+    assert rk43["rows"][0]["steps"] == math.ceil(1.0 / (1.5 * (1 / 32) / 2))
+    assert "sub-steps 2" not in _log(next((tmp_path / "rk43").glob("*-Co1.5/concentration")))
+    # at a step Courant number of 0.75 against RK3's at 0.8
     e43 = rk43["rows"][1]["l1_error_vs_finest"]
     e3 = rk3["rows"][0]["l1_error_vs_finest"]
     assert e43 < 0.7 * e3, (rk43, rk3)
+    # Past the linear stability limit (a step Courant number of 1.74 with SSPRK43) the
+    # solver splits the step even at maxCourant 1: at 1.95 in one step the error was 0.023
+    past = advection.temporal_order(tmp_path / "past", "SSPRK43", (1.95, 0.05))["rows"][0]
+    assert past["l1_error_vs_finest"] < 2e-4, past
+    log = _log(next((tmp_path / "past").glob("*-Co1.95/concentration")))
+    assert "stages at Courant <= 0.8;" in log and "sub-steps 2" in log
 
 
 def test_a_tvd_scheme_without_the_limiter_keeps_its_stages_at_its_tvd_bound(tmp_path, toolchain):

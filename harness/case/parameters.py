@@ -560,7 +560,7 @@ PARAMETERS: dict[str, Spec] = _specs(
         "stable to a step Courant number of 1.74 with SSPRK43 and 1.43 with RK3: the "
         "default 0.6 is 69 % and 42 % of those; 1 is the bound of the limiter's upwind step. "
         "A TVD scheme other than upwind without the limiter runs its stages at 0.5 at most "
-        "(its TVD bound)",
+        "(its TVD bound), WENO5 with SSPRK43 at 0.8 (a step of 1.6, inside its 1.74)",
         "numerics",
         1e-3,
         1.0,

@@ -117,6 +117,13 @@ bool Foam::concentrationControls::boundedConvection() const
 
 Foam::scalar Foam::concentrationControls::stageCourant() const
 {
+    if (WENO5_ && timeIntegration_ == sspRungeKutta::scheme::SSPRK43)
+    {
+        // Linear WENO5 with SSPRK43 is stable to a step Courant number of
+        // 1.74: its steps stay at 1.6 (with RK3 maxCourant's range, to 1,
+        // is inside its 1.43)
+        return min(maxCourant_, 0.8);
+    }
     if (WENO5_ || upwind_ || boundedConvection())
     {
         return maxCourant_;

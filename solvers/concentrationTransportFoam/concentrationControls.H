@@ -96,9 +96,11 @@ public:
     // Concentration update
 
         //- Courant limit of each forward-Euler stage of the explicit
-        //  update (sub-cycled above): maxCourant, and at most 0.5 for a
-        //  TVD scheme without the bounded-flux limiter (the TVD bound of a
-        //  flux-limited forward-Euler step; upwind is monotone to 1)
+        //  update (sub-cycled above): maxCourant, at most 0.5 for a TVD
+        //  scheme without the bounded-flux limiter (the TVD bound of a
+        //  flux-limited forward-Euler step; upwind is monotone to 1) and at
+        //  most 0.8 for WENO5 with SSPRK43 (a step of 1.6, inside the 1.74
+        //  to which linear WENO5 is stable with it)
         scalar stageCourant() const;
         scalar maxBuoyancyNumber() const { return maxBuoyancyNumber_; }
 
