@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""Cost per time step of WENO5 (+ SSP-RK3 + the bounded-flux limiter) against vanLeer with
-forward Euler and vanLeer with SSP-RK3 on the paper case, and what WENO5 changes in its
-results at 4 s, measured in one run (not a timed test).
+"""Cost per time step of WENO5 (+ the bounded-flux limiter, with SSPRK43, the default, and
+with SSP-RK3) against vanLeer with forward Euler and vanLeer with SSP-RK3 on the paper case,
+and what WENO5 and the integrator change in its results at 4 s, measured in one run (not a
+timed test).
 
     .venv/bin/python benchmarks/weno_cost.py [--re 1000] [--cells 100 25] [--end-time 4]
         [--repeat 3] [--json]
@@ -30,6 +31,7 @@ from harness.run.runner import run_case
 from harness.toolchain import Toolchain
 
 VARIANTS = {
+    "WENO5+SSPRK43+limiter": {"convectionScheme": "WENO5", "timeIntegration": "SSPRK43"},
     "WENO5+RK3+limiter": {"convectionScheme": "WENO5", "timeIntegration": "RK3"},
     "vanLeer+Euler": {"convectionScheme": "vanLeer", "timeIntegration": "Euler"},
     "vanLeer+RK3": {"convectionScheme": "vanLeer", "timeIntegration": "RK3"},
@@ -99,8 +101,11 @@ def main() -> None:
         p = case.parameters
         report["results"] = {
             name: fronts(dirs[name], p["closePacking"], p["inletConcentration"])
-            for name in ("WENO5+RK3+limiter", "vanLeer+Euler", "vanLeer+RK3")
+            for name in VARIANTS
         }
+        report["l1_difference_WENO5_SSPRK43_vs_RK3_at_end"] = field_difference(
+            dirs["WENO5+SSPRK43+limiter"], dirs["WENO5+RK3+limiter"]
+        )
         report["l1_difference_WENO5_vs_vanLeer_Euler_at_end"] = field_difference(
             dirs["WENO5+RK3+limiter"], dirs["vanLeer+Euler"]
         )
@@ -120,6 +125,7 @@ def main() -> None:
             "steps": steps,
             "repeats": max(1, args.repeat),
             "s_per_step": cost,
+            "ratio_WENO5_SSPRK43_to_RK3": cost["WENO5+SSPRK43+limiter"] / cost["WENO5+RK3+limiter"],
             "ratio_WENO5_to_vanLeer_Euler": cost["WENO5+RK3+limiter"] / cost["vanLeer+Euler"],
             "ratio_WENO5_to_vanLeer_RK3": cost["WENO5+RK3+limiter"] / cost["vanLeer+RK3"],
             "ratio_vanLeer_RK3_to_Euler": cost["vanLeer+RK3"] / cost["vanLeer+Euler"],
@@ -132,6 +138,7 @@ def main() -> None:
     for name, c in cost.items():
         print(f"{name:20s} {c * 1e3:8.3f} ms/step")
     for key in (
+        "ratio_WENO5_SSPRK43_to_RK3",
         "ratio_WENO5_to_vanLeer_Euler",
         "ratio_WENO5_to_vanLeer_RK3",
         "ratio_vanLeer_RK3_to_Euler",

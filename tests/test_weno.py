@@ -211,8 +211,19 @@ def test_cost_benchmark_reports_ratios_and_fronts():
     assert out.returncode == 0, out.stderr[-3000:]
     r = json.loads(out.stdout)
     assert r["steps"] == 400
-    assert set(r["s_per_step"]) == {"WENO5+RK3+limiter", "vanLeer+Euler", "vanLeer+RK3"}
+    assert set(r["s_per_step"]) == {
+        "WENO5+SSPRK43+limiter",
+        "WENO5+RK3+limiter",
+        "vanLeer+Euler",
+        "vanLeer+RK3",
+    }
     assert r["ratio_WENO5_to_vanLeer_Euler"] > 0
+    assert r["ratio_WENO5_SSPRK43_to_RK3"] > 0
+    # the two third-order integrators give the same field to well below the schemes' gap
+    assert r["l1_difference_WENO5_SSPRK43_vs_RK3_at_end"] < 1e-3
+    assert r["l1_difference_WENO5_SSPRK43_vs_RK3_at_end"] < (
+        0.1 * r["l1_difference_WENO5_vs_vanLeer_Euler_at_end"]
+    )
     end = r["results"]["WENO5+RK3+limiter"]["2"]
     assert end["bottom_front"] > 0 and "bank_height_max" in end
 
