@@ -467,6 +467,17 @@ def _case_from_args(args: argparse.Namespace, reynolds: float | None = None) -> 
     return case
 
 
+def _note_ranks(args: argparse.Namespace, case: Any) -> None:
+    """--np above the case's columns: say that it runs on one rank per column."""
+    columns = int(case.value("cellsX"))
+    if args.np is not None and args.np > columns:
+        print(
+            f"harness: note: --np {args.np} is more ranks than the slot's {columns} columns "
+            f"(cellsX; each rank takes whole columns): it runs on {columns} ranks",
+            file=sys.stderr,
+        )
+
+
 def _default_out(kind: str) -> Path:
     import time
 
@@ -524,6 +535,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
         methods = KEYS if args.method == "both" else (args.method,)
         case.validate(methods)
         _check_seeds(case, methods, args.seeds)
+        _note_ranks(args, case)
         result = api.simulate(
             case,
             args.out,
@@ -546,6 +558,7 @@ def _cmd_render(args: argparse.Namespace) -> int:
     methods = KEYS if args.method == "both" else (args.method,)
     case.validate(methods)
     _check_seeds(case, methods, args.seeds)
+    _note_ranks(args, case)
     folders = pipeline.render(case, args.method, args.out, args.force, args.seeds)
     for path in folders.values():
         print(path)

@@ -134,9 +134,12 @@ def test_np_on_the_command_line(tmp_path, toolchain, capsys):
     # a case narrower than N columns: one rank per column
     narrow = tmp_path / "narrow"
     args = ["render", "--re", "100", "--np", "8", "--cells", "4", "4", "--out", str(narrow)]
+    capsys.readouterr()
     assert main([*args, "--method", "concentration"]) == 0
     text = (narrow / "concentration" / "constant" / "caseParameters").read_text()
     assert re.search(r"^numberOfSubdomains\s+4;", text, re.M)
+    # and says so
+    assert "--np 8 is more ranks than the slot's 4 columns" in capsys.readouterr().err
 
 
 def test_bad_rank_counts_are_refused_by_name(tmp_path, capsys):
