@@ -5,7 +5,7 @@ model per cell-step and parcel-step.
 
     .venv/bin/python benchmarks/parallel_speedup.py [--re 1000] [--end-time 2]
         [--meshes 100x25,200x50] [--np 2] [--methods concentration,mppic] [--repeat 1]
-        [--json]
+        [--stock-fluid] [--json]
 
 For every method and mesh the serial and the N-rank case are rendered from the same case
 (numberOfSubdomains 1 and N; MP-PIC's decomposition is its interleaved slotStrips) and run
@@ -22,6 +22,12 @@ speed-up as a fraction of it (the parallel efficiency the code itself is respons
 The machine's speed drifts from run to run (a ceiling above N means the run alone was
 slow): --repeat R runs the three kinds in turn R times and takes each one's median.
 
+Reference (--stock-fluid): OpenFOAM's own icoFoam on each MP-PIC mesh, with MP-PIC's own
+pressure and velocity solvers (system/fvSolution's solvers and nCorrectors), time step and
+number of steps, serial and on N ranks of one strip each (simple (N 1 1)): what this machine
+and OpenFOAM's linear solvers give a fluid step of that size, the bound MP-PIC's fluid stage
+is measured against.
+
 Cost model (README): serial seconds per cell-step (MP-PIC also per parcel-step) on the
 largest mesh, and Amdahl's law through its measured speed-up for 16 and 64 ranks.
 """
@@ -31,17 +37,21 @@ from __future__ import annotations
 import argparse
 import json
 import re
+import shutil
 import statistics
 import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from foamlib import FoamFile
+
 from harness.case.case import paper_case
 from harness.case.methods import METHODS
 from harness.case.render import render_case
 from harness.results.fields import read_balance
 from harness.run.runner import run_case
+from harness.toolchain import Toolchain
 
 #: ExecutionTime is rank 0's CPU time, to 0.01 s: Open MPI's ranks busy-wait, so it is
 #: their wall time too; ClockTime is whole seconds only.
@@ -147,6 +157,132 @@ def ceiling_of(alone_s: float, together_s: list[float]) -> float:
     return len(together_s) * alone_s / (sum(together_s) / len(together_s))
 
 
+_STOCK_HEADER = "FoamFile {{ version 2.0; format ascii; class {cls}; object {obj}; }}\n"
+_STOCK_FILES = {
+    "0/U": (
+        "volVectorField",
+        """#include "<constant>/caseParameters"
+dimensions [0 1 -1 0 0 0 0];
+internalField uniform (0 0 0);
+boundaryField
+{
+    inlet { type fixedValue; value uniform ($inletVelocity 0 0); }
+    outlet { type zeroGradient; }
+    "(top|bottom)" { type noSlip; }
+    frontAndBack { type empty; }
+}
+""",
+    ),
+    "0/p": (
+        "volScalarField",
+        """dimensions [0 2 -2 0 0 0 0];
+internalField uniform 0;
+boundaryField
+{
+    outlet { type fixedValue; value uniform 0; }
+    "(inlet|top|bottom)" { type zeroGradient; }
+    frontAndBack { type empty; }
+}
+""",
+    ),
+    "constant/transportProperties": ("dictionary", "nu [0 2 -1 0 0 0 0] 1e-4;\n"),
+    "system/fvSchemes": (
+        "dictionary",
+        """ddtSchemes { default Euler; }
+gradSchemes { default Gauss linear; }
+divSchemes { default none; div(phi,U) Gauss linearUpwind grad(U); }
+laplacianSchemes { default Gauss linear corrected; }
+interpolationSchemes { default linear; }
+snGradSchemes { default corrected; }
+""",
+    ),
+}
+
+
+def stock_fluid_case(mppic_case: Path, dest: Path, ranks: int, toolchain: Toolchain) -> Path:
+    """icoFoam on the MP-PIC case's mesh with its solvers, time step and end time."""
+    for sub in ("0", "constant", "system"):
+        (dest / sub).mkdir(parents=True)
+    shutil.copy(mppic_case / "constant" / "caseParameters", dest / "constant")
+    shutil.copy(mppic_case / "system" / "blockMeshDict", dest / "system")
+    for rel, (cls, body) in _STOCK_FILES.items():
+        (dest / rel).write_text(_STOCK_HEADER.format(cls=cls, obj=Path(rel).name) + body)
+    # its fvSolution as OpenFOAM reads it (#include, #eval and $ expanded), for foamlib
+    expanded = toolchain.run(["foamDictionary", "-expand", "system/fvSolution"], cwd=mppic_case)
+    if expanded.returncode != 0:
+        raise SystemExit(f"foamDictionary failed in {mppic_case}:\n{expanded.stdout[-2000:]}")
+    (dest / "fvSolution.mppic").write_text(expanded.stdout)
+    ours = FoamFile(dest / "fvSolution.mppic")
+    solvers = ours["solvers"]
+    n_correctors = int(ours["PIMPLE"]["nCorrectors"])
+    lines = []
+    for name in ("p", "pFinal", "U"):
+        key = next(
+            k for k in solvers if k == name or (name == "U" and "U" in k.strip('"').split("|"))
+        )
+        entries = " ".join(f"{k} {v};" for k, v in solvers[key].items())
+        lines.append(f"    {name} {{ {entries} }}")
+    (dest / "system" / "fvSolution").write_text(
+        _STOCK_HEADER.format(cls="dictionary", obj="fvSolution")
+        + "solvers\n{\n"
+        + "\n".join(lines)
+        + f"\n}}\nPISO {{ nCorrectors {n_correctors}; nNonOrthogonalCorrectors 0; }}\n"
+    )
+    (dest / "system" / "controlDict").write_text(
+        _STOCK_HEADER.format(cls="dictionary", obj="controlDict")
+        + """#include "<constant>/caseParameters"
+application icoFoam; startFrom startTime; startTime 0; stopAt endTime;
+endTime $endTime; deltaT $deltaT; writeControl timeStep; writeInterval 1000000;
+writeFormat binary; runTimeModifiable false;
+"""
+    )
+    (dest / "system" / "decomposeParDict").write_text(
+        _STOCK_HEADER.format(cls="dictionary", obj="decomposeParDict")
+        + f"numberOfSubdomains {ranks}; method simple; coeffs {{ n ({ranks} 1 1); }}\n"
+    )
+    for args in (["blockMesh"], ["decomposePar", "-force"] if ranks > 1 else None):
+        if args is None:
+            continue
+        out = toolchain.run(args, cwd=dest)
+        if out.returncode != 0:
+            raise SystemExit(f"{args[0]} failed in {dest}:\n{out.stdout[-2000:]}")
+    return dest
+
+
+def run_stock_fluid(mppic_case: Path, dest: Path, ranks: int) -> float:
+    """icoFoam's own ExecutionTime at its last step, serial or on `ranks` ranks."""
+    toolchain = Toolchain.locate()
+    case_dir = stock_fluid_case(mppic_case, dest, ranks, toolchain)
+    cmd = ["icoFoam"]
+    if ranks > 1:
+        cmd = ["mpirun", "-np", str(ranks), "--bind-to", "none", "icoFoam", "-parallel"]
+    out = toolchain.run(cmd, cwd=case_dir)
+    if out.returncode != 0:
+        raise SystemExit(f"icoFoam failed in {case_dir}:\n{out.stdout[-2000:]}")
+    return float(_EXEC.findall(out.stdout)[-1])
+
+
+def stock_fluid_reference(mppic_case: Path, args: argparse.Namespace, root: Path) -> dict:
+    """icoFoam's speed-up on the mesh of mppic_case: serial and N ranks in turn --repeat
+    times, medians."""
+    serial, parallel = [], []
+    for k in range(args.repeat):
+        serial.append(run_stock_fluid(mppic_case, root / f"{mppic_case.name}-icoFoam-np1-{k}", 1))
+        parallel.append(
+            run_stock_fluid(
+                mppic_case, root / f"{mppic_case.name}-icoFoam-np{args.np}-{k}", args.np
+            )
+        )
+    s, p = statistics.median(serial), statistics.median(parallel)
+    return {
+        "serial_s": s,
+        "parallel_s": p,
+        "serial_runs": serial,
+        "parallel_runs": parallel,
+        "speedup": s / p,
+    }
+
+
 def cost_model(method: str, rows: list[dict], ranks: int) -> dict:
     """Serial seconds per cell-step (and for MP-PIC per parcel-step, all of its step counted
     per parcel: the way its cost is quoted), and Amdahl's law through the measured N-rank
@@ -175,6 +311,11 @@ def main() -> int:
         "--repeat", type=int, default=1, help="runs of each kind, in turn; medians count"
     )
     ap.add_argument("--keep", type=Path, help="keep the cases in this folder")
+    ap.add_argument(
+        "--stock-fluid",
+        action="store_true",
+        help="also time stock icoFoam on each MP-PIC mesh with MP-PIC's solvers (reference)",
+    )
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
     meshes = [_mesh(m) for m in args.meshes.split(",") if m]
@@ -195,6 +336,11 @@ def main() -> int:
                 serial, parallel, together = measure_mesh(method, mesh, args, root)
                 ceiling = ceiling_of(serial["solver_s"], together["solver_s"])
                 speedup = serial["solver_s"] / parallel["solver_s"]
+                reference = (
+                    stock_fluid_reference(Path(serial["case_dir"]), args, root)
+                    if args.stock_fluid and METHODS[method].lagrangian
+                    else None
+                )
                 rows.append(
                     {
                         "mesh": f"{mesh[0]}x{mesh[1]}",
@@ -205,6 +351,7 @@ def main() -> int:
                         "serial_copies_at_once": together,
                         "machine_ceiling": ceiling,
                         "fraction_of_ceiling": speedup / ceiling,
+                        **({"stock_fluid": reference} if reference else {}),
                     }
                 )
             report["methods"][method] = {
@@ -224,6 +371,13 @@ def main() -> int:
                 f"{args.np} serial copies at once: ceiling {r['machine_ceiling']:.2f}, "
                 f"speed-up {r['fraction_of_ceiling']:.0%} of it"
             )
+            ref = r.get("stock_fluid")
+            if ref:
+                print(
+                    f"  stock icoFoam on that mesh with these solvers: serial "
+                    f"{ref['serial_s']:.1f} s, {args.np} ranks {ref['parallel_s']:.1f} s, "
+                    f"speed-up {ref['speedup']:.2f}"
+                )
         print(f"  cost model: {data['cost_model']}")
     return 0
 

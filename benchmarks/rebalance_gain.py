@@ -7,11 +7,12 @@ ratio of whole runs, not a timed test).
 
 The paper case on N ranks, run through its own Allrun (so the re-splits' reconstructPar,
 decomposePar and the extra mpirun launches count), in three decompositions:
-- `strips1`: one strip a rank, rebalancing off (rebalanceImbalance = N): the inlet rank
-  holds the parcels, the load drifts;
+- `strips1`: one strip a rank of equal cells, rebalancing off (rebalanceImbalance = N):
+  the inlet rank holds the parcels, the load drifts;
 - `strips1-rebalanced`: the same, with the default rebalanceImbalance: the solver stops
   where the load has drifted and Allrun re-splits it by parcelLoad;
-- `strips10`: the default interleaved strips (ten a rank), default rebalancing.
+- `default`: the default interleaved strips (five a rank, graded by the parcels' expected
+  load: harness/case/decomposition.py), default rebalancing.
 Reported for each: wall time of Allrun (with --repeat R, each case's fastest), the solver's
 load imbalance of each write interval, the parcel imbalance over the run, the re-split
 times; and the ratio strips1 / strips1-rebalanced.
@@ -48,7 +49,8 @@ def render(name: str, args: argparse.Namespace, root: Path) -> Path:
     case_dir = render_case(case, "mppic", root / name)
     if name in ("strips1", "strips1-rebalanced"):
         path = case_dir / "system" / "decomposeParDict"
-        path.write_text(re.sub(r"stripsPerRank\s+\d+;", "stripsPerRank   1;", path.read_text()))
+        text = re.sub(r"stripsPerRank\s+\d+;", "stripsPerRank   1;", path.read_text())
+        path.write_text(re.sub(r"\n\s*expectedLoad\s*\{[^}]*\}", "", text))  # equal cells
     return case_dir
 
 
@@ -88,7 +90,7 @@ def main() -> int:
         parser.error("--np: rebalancing needs at least 2 ranks")
     with tempfile.TemporaryDirectory(prefix="rebalance-") as tmp:
         rows = [
-            measure(name, args, Path(tmp)) for name in ("strips1", "strips1-rebalanced", "strips10")
+            measure(name, args, Path(tmp)) for name in ("strips1", "strips1-rebalanced", "default")
         ]
     by = {r["case"]: r for r in rows}
     gain = by["strips1"]["wall_s"] / by["strips1-rebalanced"]["wall_s"]

@@ -100,7 +100,7 @@ def test_rebalance_benchmark_compares_a_drifting_split_with_and_without_re_split
         "rebalance_gain.py", "--end-time", "0.4", "--write-interval", "0.1", "--cells", "40", "10"
     )
     rows = {row["case"]: row for row in r["rows"]}
-    assert set(rows) == {"strips1", "strips1-rebalanced", "strips10"}
+    assert set(rows) == {"strips1", "strips1-rebalanced", "default"}
     # rebalancing off never stops; every run holds about the same parcels (the same
     # injection; another sample of where they go, and of the few that escape)
     assert rows["strips1"]["rebalanced_at"] == []

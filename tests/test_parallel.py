@@ -254,6 +254,113 @@ def _write_weights(case_dir, left, right):
     )
 
 
+def _paper_on(cells, end):
+    case = paper_case(1000)
+    for key, value in (("cellsX", cells[0]), ("cellsY", cells[1]), ("endTime", end)):
+        case.set(key, value)
+    case.set("writeInterval", end)
+    return case
+
+
+def test_the_expected_parcel_load_follows_the_injection():
+    """harness/case/decomposition.py: the paper case injects R = U h w C / V_parcel parcels
+    a second through the left wall; over a run of T they average R T / 2 in the slot,
+    spread from the wall over half the slurry's travel U T / 2, so a cell beside the wall
+    holds R T / 2 / (U T / 2) x dx / cellsY of them (x rebalanceParcelWeight); an initial
+    suspension loads every cell alike and lowers that share; inlets on the bottom wall
+    have no model."""
+    from dataclasses import replace
+
+    from harness.case.decomposition import expected_load
+
+    case = _paper_on((200, 50), 2.0)
+    v = case.value
+    cell = v("length") / 200 * v("height") / 50 * v("aperture")
+    rate = v("inletVelocity") * v("height") * v("aperture") * v("inletConcentration")
+    rate /= v("inletConcentration") * cell / v("parcelsPerCell")
+    length = v("inletVelocity") * 2.0 / 2
+    held = rate * 2.0 / 2 / length * (v("length") / 200) / 50
+    tail = 1 - np.exp(-v("length") / length)  # the exponential's share inside the slot
+    load = expected_load(case)
+    assert load.wall == "left"
+    assert load.length == pytest.approx(length, rel=1e-12)
+    assert load.peak == pytest.approx(held / tail, rel=1e-9)
+    assert 9 < load.peak < 11  # the measured run: 460 parcels in a column of 50 beside the wall
+    case.set("rebalanceParcelWeight", 2.0)
+    assert expected_load(case).peak == pytest.approx(2 * held / tail, rel=1e-9)
+    case.set("rebalanceParcelWeight", 1.0)
+    case.set("initialConcentration", 0.1)  # half the inlet's: 5 parcels a cell everywhere
+    assert expected_load(case).peak == pytest.approx(held / tail / 6, rel=1e-9)
+    # a port on the bottom wall: no model; on the right wall: mirrored
+    from harness.case.case import load_case
+
+    two_port = load_case("two-port-slot")
+    assert expected_load(two_port).wall == "left"
+    two_port.ports = [replace(p, wall="bottom") if p.inlet else p for p in two_port.ports]
+    assert expected_load(two_port) is None
+
+
+def _cell_ranks(case_dir, toolchain):
+    from foamlib import FoamFieldFile
+
+    for args in (["blockMesh"], ["decomposePar", "-force", "-cellDist"]):
+        out = toolchain.run(args, cwd=case_dir)
+        assert out.returncode == 0, out.stdout[-2000:] + out.stderr[-2000:]
+    field = FoamFieldFile(case_dir / "0" / "cellDist").internal_field
+    return np.asarray(field, dtype=int)
+
+
+def test_slot_strips_grade_by_the_expected_load(tmp_path, toolchain):
+    """With expectedLoad, slotStrips cuts strips of equal weight 1 + peak exp(-x/length):
+    the 10 strips of MP-PIC's 2 ranks (5 a rank) are narrow at the inlet and wide at the
+    outlet, each holding a tenth of the weight to one column's, dealt out in turn."""
+    case = _paper_on((100, 25), 4.0)
+    case.set("numberOfSubdomains", 2)
+    case_dir = render_case(case, "mppic", tmp_path / "graded")
+    text = (case_dir / "system" / "decomposeParDict").read_text()
+    peak = float(re.search(r"peak\s+([0-9.e+-]+);", text)[1])
+    length = float(re.search(r"length\s+([0-9.e+-]+);", text)[1])
+    rank = _cell_ranks(case_dir, toolchain).reshape(25, 100)
+    assert (rank == rank[0]).all()  # whole columns
+    columns = rank[0]
+    cuts = np.flatnonzero(np.diff(columns)) + 1
+    widths = np.diff(np.concatenate(([0], cuts, [100])))
+    assert len(widths) == 10, widths
+    assert (np.diff(widths) >= 0).all() and widths[-1] >= 4 * widths[0], widths
+    assert list(columns[np.concatenate(([0], cuts))]) == [0, 1] * 5
+    x = (np.arange(100) + 0.5) / 100
+    weight = 1 + peak * np.exp(-(x - x[0]) / length)
+    strip = np.repeat(np.arange(10), widths)
+    per_strip = np.bincount(strip, weights=weight)
+    assert np.abs(per_strip - weight.sum() / 10).max() <= weight.max()
+    # a measured load (a weightField, as rebalanceParDict's parcelLoad) supersedes the
+    # expected one: equal weights give equal strips
+    (case_dir / "0").mkdir(exist_ok=True)
+    _write_weights(case_dir, left=1, right=1)
+    with open(case_dir / "system" / "decomposeParDict", "a") as fh:
+        fh.write("weightField w;\n")
+    columns = _cell_ranks(case_dir, toolchain).reshape(25, 100)[0]
+    widths = np.diff(np.concatenate(([0], np.flatnonzero(np.diff(columns)) + 1, [100])))
+    assert list(widths) == [10] * 10, widths
+
+
+def test_slot_strips_refuse_a_bad_expected_load(tmp_path, toolchain):
+    """A wall other than left or right, or a length <= 0: decomposePar stops naming it."""
+    case = paper_case(1000)
+    case.set("numberOfSubdomains", 2)
+    for name, edit, words in (
+        ("wall", ("wall        left;", "wall        top;"), "wall must be left or right, got top"),
+        ("length", (r"length\s+[0-9.e+-]+;", "length 0;"), "length > 0 [m], got peak"),
+    ):
+        case_dir = render_case(case, "mppic", tmp_path / name)
+        path = case_dir / "system" / "decomposeParDict"
+        path.write_text(re.sub(edit[0], edit[1], path.read_text()))
+        assert toolchain.run(["blockMesh"], cwd=case_dir).returncode == 0
+        out = toolchain.run(["decomposePar", "-force"], cwd=case_dir)
+        assert out.returncode != 0
+        assert words in out.stdout + out.stderr, (out.stdout + out.stderr)[-1500:]
+
+
 def test_slot_strips_follow_a_weight_field(tmp_path, toolchain):
     """decomposePar's weightField reaches slotStrips: cells of weight 3 in the left half and
     1 in the right put the cut of two strips at a third of the slot (33 of 100 columns)."""
@@ -391,9 +498,11 @@ def test_redistribute_par_resplits_strips_by_a_weight_field(tmp_path, toolchain)
 
 
 def _one_strip_a_rank(case_dir):
-    """One strip a rank: the parcels enter on rank 0's side and the load drifts."""
+    """One strip a rank of equal cells: the parcels enter on rank 0's side and the load
+    drifts."""
     path = case_dir / "system" / "decomposeParDict"
-    path.write_text(re.sub(r"stripsPerRank\s+\d+;", "stripsPerRank   1;", path.read_text()))
+    text = re.sub(r"stripsPerRank\s+\d+;", "stripsPerRank   1;", path.read_text())
+    path.write_text(re.sub(r"\n\s*expectedLoad\s*\{[^}]*\}", "", text))
 
 
 def _cells_per_rank(log):

@@ -59,6 +59,9 @@ class Method:
     #: 1 where the cost is the cells; several where moving parcels are (solvers/
     #: proppantDecompose/slotStrips.H says why and what was measured)
     strips_per_rank: int = 1
+    #: the same when the strips are graded by the parcels' expected load (fewer strips
+    #: then share them: harness/case/decomposition.py)
+    graded_strips_per_rank: int = 1
 
 
 CONCENTRATION = Method(
@@ -113,6 +116,7 @@ MPPIC = Method(
     fluid_inertia=True,
     lagrangian=True,
     strips_per_rank=10,
+    graded_strips_per_rank=5,
 )
 
 #: key -> method, in the order reports show them.

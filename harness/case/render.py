@@ -26,6 +26,7 @@ from ..folders import check_path
 from ..toolchain import Toolchain
 from .aperture import table_entries
 from .case import REPO_ROOT, Case
+from .decomposition import expected_load
 from .methods import method as method_record
 from .parameters import GROUPS, PARAMETERS
 from .ports import port_concentration, port_flow, real_interval, wall_patches
@@ -307,6 +308,7 @@ def render_case(case: Case, method: str, dest: Path, toolchain: Toolchain | None
         "aperture_table_source": _table_source(case),
         "proppant_class": None,
     }
+    context["expected_load"] = expected_load(case) if record.lagrangian else None
     context["class_inlets"] = class_inlets(case, context["ports"])
     context.update(class_share_context(case))
     context["initial_field_text"] = initial_field_text(case)

@@ -281,6 +281,19 @@ def injected_volume(case: Case, port: Port, t: float) -> float:
     return total
 
 
+def flow_at(case: Case, port: Port, t: float) -> float:
+    """The port's slurry flow at time t [m^3/s] (its schedule's piecewise-linear value)."""
+    series = port_series(case, port)
+    if series is None:
+        return port_flow(case, port)
+    times, flows, _ = series
+    for i in range(len(times) - 1):
+        if t <= times[i + 1]:
+            w = (t - times[i]) / (times[i + 1] - times[i])
+            return flows[i] + max(0.0, min(w, 1.0)) * (flows[i + 1] - flows[i])
+    return flows[-1]
+
+
 def peak_flow(case: Case, port: Port) -> float:
     """The largest flow the port's schedule reaches [m^3/s]."""
     series = port_series(case, port)

@@ -39,11 +39,43 @@ Foam::label readStripsPerRank(const Foam::dictionary& coeffs)
 } // End anonymous namespace
 
 
+void Foam::slotStrips::readExpectedLoad(const dictionary& coeffs)
+{
+    loadWall_ = -1;
+    loadPeak_ = 0;
+    loadLength_ = 1;
+    const dictionary* load = coeffs.findDict("expectedLoad");
+    if (!load)
+    {
+        return;
+    }
+    const word wall(load->get<word>("wall"));
+    if (wall != "left" && wall != "right")
+    {
+        FatalIOErrorInFunction(*load)
+            << "slotStrips: expectedLoad's wall must be left or right, got "
+            << wall << exit(FatalIOError);
+    }
+    loadWall_ = wall == "left" ? 0 : 1;
+    loadPeak_ = load->get<scalar>("peak");
+    loadLength_ = load->get<scalar>("length");
+    if (!(loadPeak_ >= 0) || !(loadLength_ > 0))
+    {
+        FatalIOErrorInFunction(*load)
+            << "slotStrips: expectedLoad needs peak >= 0 and length > 0 [m], "
+            << "got peak " << loadPeak_ << " and length " << loadLength_
+            << exit(FatalIOError);
+    }
+}
+
+
 Foam::slotStrips::slotStrips(const dictionary& decompDict)
 :
     decompositionMethod(decompDict),
     stripsPerRank_(readStripsPerRank(findCoeffsDict(typeName + "Coeffs")))
-{}
+{
+    readExpectedLoad(findCoeffsDict(typeName + "Coeffs"));
+}
 
 
 Foam::slotStrips::slotStrips
@@ -54,7 +86,9 @@ Foam::slotStrips::slotStrips
 :
     decompositionMethod(decompDict, regionName),
     stripsPerRank_(readStripsPerRank(findCoeffsDict(typeName + "Coeffs")))
-{}
+{
+    readExpectedLoad(findCoeffsDict(typeName + "Coeffs"));
+}
 
 
 Foam::labelList Foam::slotStrips::decompose
@@ -91,7 +125,9 @@ Foam::labelList Foam::slotStrips::decompose
         stripRanks
         (
             ListListOps::combine<scalarField>(xs, accessOp<scalarField>()),
-            ListListOps::combine<scalarField>(ws, accessOp<scalarField>())
+            weighted
+          ? ListListOps::combine<scalarField>(ws, accessOp<scalarField>())
+          : scalarField()
         )
     );
     label offset = 0;
@@ -110,7 +146,7 @@ Foam::labelList Foam::slotStrips::stripRanks
 ) const
 {
     const label nPoints = x.size();
-    const bool weighted = pointWeights.size() == nPoints && nPoints > 0;
+    const bool given = pointWeights.size() == nPoints && nPoints > 0;
 
     // The points in order of x; a column (points with the same x, to a
     // millionth of the span) never straddles two strips.
@@ -119,13 +155,25 @@ Foam::labelList Foam::slotStrips::stripRanks
     const scalar span = nPoints ? sorted.last() - sorted.first() : 0;
     const scalar sameColumn = 1e-6*max(span, VSMALL);
 
+    // Each point's weight: the weightField's, or else the expected load's
+    // (a measured load, e.g. rebalanceParDict's parcelLoad, supersedes it)
+    scalarField weights(given ? pointWeights : scalarField(nPoints, 1.0));
+    if (!given && loadWall_ >= 0 && nPoints)
+    {
+        const scalar wallX = loadWall_ == 0 ? sorted.first() : sorted.last();
+        forAll(x, i)
+        {
+            weights[i] *= 1 + loadPeak_*std::exp(-mag(x[i] - wallX)/loadLength_);
+        }
+    }
+
     // A negative (or NaN) weight would pull a cut across the heavy columns
     scalar total = 0;
     label nBad = 0;
     scalar lowest = GREAT;
     forAll(x, i)
     {
-        const scalar w = weighted ? pointWeights[i] : 1;
+        const scalar w = weights[i];
         if (!(w >= 0))
         {
             ++nBad;
@@ -140,7 +188,7 @@ Foam::labelList Foam::slotStrips::stripRanks
             << " cells below 0 or not a number (lowest " << lowest
             << "); cell weights must be >= 0" << exit(FatalError);
     }
-    if (weighted && total <= 0)
+    if (given && total <= 0)
     {
         FatalErrorInFunction
             << "slotStrips: the cell weights sum to " << total
@@ -182,7 +230,7 @@ Foam::labelList Foam::slotStrips::stripRanks
         scalar column = 0;
         for (label j = starts[c]; j < starts[c + 1]; ++j)
         {
-            column += weighted ? pointWeights[order[j]] : 1;
+            column += weights[order[j]];
         }
         // the strip that holds the column's middle
         const label strip = min

@@ -22,11 +22,29 @@ Description
     without predicting where the parcels go; the price is more processor
     faces (one column of faces per strip boundary).
 
+    Before a run has a load to measure, the parcels' expected one: they enter
+    through one side wall and spread from it, so with expectedLoad each cell
+    weighs 1 + peak exp(-d/length), d its distance from that wall, unless
+    decomposePar is given a weightField: a measured load (rebalanceParDict's
+    parcelLoad) supersedes the expected one. The harness writes peak and length from the
+    case (harness/case/decomposition.py): the parcels a cell beside the wall
+    holds on average over the run (times rebalanceParcelWeight), and half the
+    distance the injected slurry travels in it. Strips of equal weight are then narrow
+    where the parcels are, and fewer strips (fewer processor faces) share
+    them (paper case, 2 ranks, 2 s: parcel imbalance 1.12 with 10 uniform
+    strips a rank, 1.07 with 5 graded ones).
+
 Usage (system/decomposeParDict; the library is in controlDict's libs)
     method      slotStrips;
     coeffs
     {
         stripsPerRank   4;
+        expectedLoad                    // optional
+        {
+            wall        left;           // left (x = min) or right (x = max)
+            peak        10;             // extra weight of a cell at the wall
+            length      0.2;            // [m] decay length of that weight
+        }
     }
     It is parallel-aware: redistributePar -parallel, with a weightField in
     decomposeParDict (e.g. the parcels' load), re-splits a decomposed case
@@ -51,6 +69,15 @@ class slotStrips
 {
     //- Strips each rank gets (interleaved)
     label stripsPerRank_;
+
+    //- expectedLoad: the parcels' wall (-1: none, 0: left, 1: right), the
+    //  extra weight at it and its decay length
+    label loadWall_;
+    scalar loadPeak_;
+    scalar loadLength_;
+
+    //- Read expectedLoad from the coefficients, if there
+    void readExpectedLoad(const dictionary& coeffs);
 
     //- The rank of each of all the slot's cells, from their x and weights
     labelList stripRanks
@@ -106,6 +133,27 @@ public:
     ) const
     {
         return decompose(cc, cWeights);
+    }
+
+    // Without a weightField, no weights (the base classes' would be ones,
+    // which slotStrips could not tell from a given field of ones)
+
+    virtual labelList decompose
+    (
+        const polyMesh& mesh,
+        const pointField& points
+    ) const
+    {
+        return decompose(points, scalarField());
+    }
+
+    virtual labelList decompose
+    (
+        const labelListList& globalCellCells,
+        const pointField& cc
+    ) const
+    {
+        return decompose(cc, scalarField());
     }
 };
 
