@@ -41,9 +41,9 @@ class ExpectedLoad(NamedTuple):
 def expected_load(case: Case) -> ExpectedLoad | None:
     """The expected parcel load of case's run, or None (no model)."""
     v = case.value
-    interval = v("endTime")
+    duration = v("endTime")
     reference = v("inletConcentration")
-    if interval <= 0 or reference <= 0:
+    if duration <= 0 or reference <= 0:
         return None
     inlets = [p for p in case.ports if p.inlet]
     if case.ports:
@@ -69,8 +69,8 @@ def expected_load(case: Case) -> ExpectedLoad | None:
         def proppant(t: float) -> float:
             return q * reference * t
 
-    times = (np.arange(_SAMPLES) + 0.5) * interval / _SAMPLES
-    travel = sum(flow(t) for t in times) * interval / _SAMPLES / (v("height") * v("aperture"))
+    times = (np.arange(_SAMPLES) + 0.5) * duration / _SAMPLES
+    travel = sum(flow(t) for t in times) * duration / _SAMPLES / (v("height") * v("aperture"))
     cell = v("length") / v("cellsX") * v("height") / v("cellsY") * v("aperture")
     parcel = reference * cell / v("parcelsPerCell")  # the parcel basis: its proppant volume
     parcels = sum(proppant(t) for t in times) / _SAMPLES / parcel

@@ -26,13 +26,15 @@ Description
     through one side wall and spread from it, so with expectedLoad each cell
     weighs 1 + peak exp(-d/length), d its distance from that wall, unless
     decomposePar is given a weightField: a measured load (rebalanceParDict's
-    parcelLoad) supersedes the expected one. The harness writes peak and length from the
-    case (harness/case/decomposition.py): the parcels a cell beside the wall
-    holds on average over the run (times rebalanceParcelWeight), and half the
-    distance the injected slurry travels in it. Strips of equal weight are then narrow
-    where the parcels are, and fewer strips (fewer processor faces) share
-    them (paper case, 2 ranks, 2 s: parcel imbalance 1.12 with 10 uniform
-    strips a rank, 1.07 with 5 graded ones).
+    parcelLoad) supersedes the expected one. The harness writes peak and
+    length from the case (harness/case/decomposition.py): the parcels a cell
+    beside the wall holds on average over the run (times
+    rebalanceParcelWeight), and half the distance the injected slurry travels
+    in it. Strips of equal weight are then narrow where the parcels are, and
+    fewer strips (fewer processor faces) share them (paper case, 200 x 50, 2
+    ranks, 2 s: parcel imbalance weighted by the parcels 1.12 with 10 strips
+    a rank of equal cells and 950 processor faces, 1.08 with 5 graded ones
+    and 450).
 
 Usage (system/decomposeParDict; the library is in controlDict's libs)
     method      slotStrips;
