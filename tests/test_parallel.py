@@ -313,7 +313,8 @@ def _cell_ranks(case_dir, toolchain):
 def test_slot_strips_grade_by_the_expected_load(tmp_path, toolchain):
     """With expectedLoad, slotStrips cuts strips of equal weight 1 + peak exp(-x/length):
     the 10 strips of MP-PIC's 2 ranks (5 a rank) are narrow at the inlet and wide at the
-    outlet, each holding a tenth of the weight to one column's, dealt out in turn."""
+    outlet, each holding a tenth of the weight to one column's, dealt out in turn; a
+    weightField supersedes the expected load; from the right wall the strips mirror."""
     case = _paper_on((100, 25), 4.0)
     case.set("numberOfSubdomains", 2)
     case_dir = render_case(case, "mppic", tmp_path / "graded")
@@ -327,6 +328,7 @@ def test_slot_strips_grade_by_the_expected_load(tmp_path, toolchain):
     widths = np.diff(np.concatenate(([0], cuts, [100])))
     assert len(widths) == 10, widths
     assert (np.diff(widths) >= 0).all() and widths[-1] >= 4 * widths[0], widths
+    graded = widths
     assert list(columns[np.concatenate(([0], cuts))]) == [0, 1] * 5
     x = (np.arange(100) + 0.5) / 100
     weight = 1 + peak * np.exp(-(x - x[0]) / length)
@@ -342,6 +344,13 @@ def test_slot_strips_grade_by_the_expected_load(tmp_path, toolchain):
     columns = _cell_ranks(case_dir, toolchain).reshape(25, 100)[0]
     widths = np.diff(np.concatenate(([0], np.flatnonzero(np.diff(columns)) + 1, [100])))
     assert list(widths) == [10] * 10, widths
+    # parcels entering through the right wall: the same strips, mirrored
+    path = case_dir / "system" / "decomposeParDict"
+    text = path.read_text().replace("weightField w;\n", "")
+    path.write_text(re.sub(r"wall\s+left;", "wall right;", text))
+    columns = _cell_ranks(case_dir, toolchain).reshape(25, 100)[0]
+    mirrored = np.diff(np.concatenate(([0], np.flatnonzero(np.diff(columns)) + 1, [100])))
+    assert list(mirrored) == list(graded[::-1]), (mirrored, graded)
 
 
 def test_slot_strips_refuse_a_bad_expected_load(tmp_path, toolchain):
