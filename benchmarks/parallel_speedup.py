@@ -44,6 +44,7 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from concentration_cost import HEADER
 from foamlib import FoamFile
 
 from harness.case.case import paper_case
@@ -157,7 +158,6 @@ def ceiling_of(alone_s: float, together_s: list[float]) -> float:
     return len(together_s) * alone_s / (sum(together_s) / len(together_s))
 
 
-_STOCK_HEADER = "FoamFile {{ version 2.0; format ascii; class {cls}; object {obj}; }}\n"
 _STOCK_FILES = {
     "0/U": (
         "volVectorField",
@@ -206,7 +206,7 @@ def stock_fluid_case(mppic_case: Path, dest: Path, ranks: int, toolchain: Toolch
     shutil.copy(mppic_case / "constant" / "caseParameters", dest / "constant")
     shutil.copy(mppic_case / "system" / "blockMeshDict", dest / "system")
     for rel, (cls, body) in _STOCK_FILES.items():
-        (dest / rel).write_text(_STOCK_HEADER.format(cls=cls, obj=Path(rel).name) + body)
+        (dest / rel).write_text(HEADER.format(cls=cls, obj=Path(rel).name) + body)
     # its fvSolution as OpenFOAM reads it (#include, #eval and $ expanded), for foamlib
     expanded = toolchain.run(["foamDictionary", "-expand", "system/fvSolution"], cwd=mppic_case)
     if expanded.returncode != 0:
@@ -223,13 +223,13 @@ def stock_fluid_case(mppic_case: Path, dest: Path, ranks: int, toolchain: Toolch
         entries = " ".join(f"{k} {v};" for k, v in solvers[key].items())
         lines.append(f"    {name} {{ {entries} }}")
     (dest / "system" / "fvSolution").write_text(
-        _STOCK_HEADER.format(cls="dictionary", obj="fvSolution")
+        HEADER.format(cls="dictionary", obj="fvSolution")
         + "solvers\n{\n"
         + "\n".join(lines)
         + f"\n}}\nPISO {{ nCorrectors {n_correctors}; nNonOrthogonalCorrectors 0; }}\n"
     )
     (dest / "system" / "controlDict").write_text(
-        _STOCK_HEADER.format(cls="dictionary", obj="controlDict")
+        HEADER.format(cls="dictionary", obj="controlDict")
         + """#include "<constant>/caseParameters"
 application icoFoam; startFrom startTime; startTime 0; stopAt endTime;
 endTime $endTime; deltaT $deltaT; writeControl timeStep; writeInterval 1000000;
@@ -237,12 +237,10 @@ writeFormat binary; runTimeModifiable false;
 """
     )
     (dest / "system" / "decomposeParDict").write_text(
-        _STOCK_HEADER.format(cls="dictionary", obj="decomposeParDict")
+        HEADER.format(cls="dictionary", obj="decomposeParDict")
         + f"numberOfSubdomains {ranks}; method simple; coeffs {{ n ({ranks} 1 1); }}\n"
     )
-    for args in (["blockMesh"], ["decomposePar", "-force"] if ranks > 1 else None):
-        if args is None:
-            continue
+    for args in [["blockMesh"]] + ([["decomposePar", "-force"]] if ranks > 1 else []):
         out = toolchain.run(args, cwd=dest)
         if out.returncode != 0:
             raise SystemExit(f"{args[0]} failed in {dest}:\n{out.stdout[-2000:]}")

@@ -95,6 +95,23 @@ def test_parallel_benchmark_reports_speedups_imbalance_and_a_cost_model():
     assert r["methods"]["mppic"]["cost_model"]["s_per_parcel_step"] > 0
 
 
+def test_speedup_benchmark_times_stock_icofoam_on_the_mppic_mesh():
+    """--stock-fluid: icoFoam serial and on 2 ranks on each MP-PIC mesh (the concentration
+    method gets none), each time the median of its repeats, the speed-up their ratio."""
+    r = run_json(
+        "parallel_speedup.py",
+        *("--meshes", "20x5", "--end-time", "0.05", "--methods", "concentration,mppic"),
+        *("--repeat", "2", "--stock-fluid"),
+    )
+    assert "stock_fluid" not in r["methods"]["concentration"]["rows"][0]
+    ref = r["methods"]["mppic"]["rows"][0]["stock_fluid"]
+    for kind in ("serial", "parallel"):
+        runs = ref[f"{kind}_runs"]
+        assert len(runs) == 2 and all(t > 0 for t in runs)
+        assert ref[f"{kind}_s"] == pytest.approx(sum(runs) / 2)
+    assert ref["speedup"] == pytest.approx(ref["serial_s"] / ref["parallel_s"], rel=1e-12)
+
+
 def test_rebalance_benchmark_compares_a_drifting_split_with_and_without_re_splits():
     r = run_json(
         "rebalance_gain.py", "--end-time", "0.4", "--write-interval", "0.1", "--cells", "40", "10"
