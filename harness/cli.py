@@ -467,17 +467,6 @@ def _case_from_args(args: argparse.Namespace, reynolds: float | None = None) -> 
     return case
 
 
-def _note_ranks(args: argparse.Namespace, case: Any) -> None:
-    """--np above the case's columns: say that it runs on one rank per column."""
-    columns = int(case.value("cellsX"))
-    if args.np is not None and args.np > columns:
-        print(
-            f"harness: note: --np {args.np} is more ranks than the slot's {columns} columns "
-            f"(cellsX; each rank takes whole columns): it runs on {columns} ranks",
-            file=sys.stderr,
-        )
-
-
 def _default_out(kind: str) -> Path:
     import time
 
@@ -535,7 +524,6 @@ def _cmd_run(args: argparse.Namespace) -> int:
         methods = KEYS if args.method == "both" else (args.method,)
         case.validate(methods)
         _check_seeds(case, methods, args.seeds)
-        _note_ranks(args, case)
         result = api.simulate(
             case,
             args.out,
@@ -558,7 +546,6 @@ def _cmd_render(args: argparse.Namespace) -> int:
     methods = KEYS if args.method == "both" else (args.method,)
     case.validate(methods)
     _check_seeds(case, methods, args.seeds)
-    _note_ranks(args, case)
     folders = pipeline.render(case, args.method, args.out, args.force, args.seeds)
     for path in folders.values():
         print(path)
@@ -837,6 +824,18 @@ COMMANDS = {
 }
 
 
+def _note_once() -> Callable[[str], None]:
+    """A note to stderr, each text once (a sweep renders many cases alike)."""
+    said: set[str] = set()
+
+    def note(text: str) -> None:
+        if text not in said:
+            said.add(text)
+            print(f"harness: note: {text}", file=sys.stderr)
+
+    return note
+
+
 def _on_signal(signum: int, frame: object) -> None:
     raise Interrupted(signum)
 
@@ -878,7 +877,7 @@ def main(argv: list[str] | None = None) -> int:
         from .run.pipeline import executor
 
         with (
-            ranks(getattr(args, "np", None)),
+            ranks(getattr(args, "np", None), _note_once()),
             executor(_slurm_options(args)),
             resuming(_resume_target(args)),
         ):

@@ -16,7 +16,7 @@ import pytest
 
 from harness.case.case import paper_case
 from harness.case.render import ranks, render_case
-from harness.checks.verify import advection
+from harness.checks.verify import advection, settling
 from harness.cli import main
 from harness.errors import HarnessError
 from harness.results.casedata import load
@@ -138,8 +138,20 @@ def test_np_on_the_command_line(tmp_path, toolchain, capsys):
     assert main([*args, "--method", "concentration"]) == 0
     text = (narrow / "concentration" / "constant" / "caseParameters").read_text()
     assert re.search(r"^numberOfSubdomains\s+4;", text, re.M)
-    # and says so
-    assert "--np 8 is more ranks than the slot's 4 columns" in capsys.readouterr().err
+    # and says so, once per command
+    err = capsys.readouterr().err
+    assert err.count("8 ranks asked for, but the slot of case 'paper-re100' has 4 columns") == 1
+    assert "it runs on 4 ranks" in err
+    # so does a check, whose case the command line never sees: MP-PIC's settling column
+    # is one cell wide
+    notes: list[str] = []
+    column = settling.column_case("column", "mppic", 1e-3, 6e-4, 0.1, 0.1, 0.5)
+    with ranks(2, notes.append):
+        render_case(column, "mppic", tmp_path / "column")
+    assert notes == [
+        "2 ranks asked for, but the slot of case 'column' has 1 column (cellsX) and each "
+        "rank takes whole columns: it runs on 1 rank"
+    ]
 
 
 def test_bad_rank_counts_are_refused_by_name(tmp_path, capsys):

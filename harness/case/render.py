@@ -12,7 +12,7 @@ import os
 import re
 import shlex
 import shutil
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from contextvars import ContextVar
 from pathlib import Path
@@ -262,28 +262,45 @@ def _sources(method: str) -> dict[Path, Path]:
 
 
 #: MPI ranks every case rendered in this context runs on (the command line's --np; None:
-#: each case's own numberOfSubdomains). Set with `ranks(n)`.
-RANKS: ContextVar[int | None] = ContextVar("RANKS", default=None)
+#: each case's own numberOfSubdomains), and where to say that a case got fewer. Set with
+#: `ranks(n, note)`.
+RANKS: ContextVar[tuple[int | None, Callable[[str], None] | None]] = ContextVar(
+    "RANKS", default=(None, None)
+)
 
 
 @contextmanager
-def ranks(n: int | None) -> Iterator[None]:
+def ranks(n: int | None, note: Callable[[str], None] | None = None) -> Iterator[None]:
     """Render every case inside on n MPI ranks (None: as the cases say). A case narrower
-    than n columns gets one rank per column (the strips are whole columns)."""
-    token = RANKS.set(n)
+    than n columns gets one rank per column (the strips are whole columns), and note is
+    told so."""
+    token = RANKS.set((n, note))
     try:
         yield
     finally:
         RANKS.reset(token)
 
 
+def _apply_ranks(case: Case) -> None:
+    """numberOfSubdomains from the ranks() context, at most one rank per column."""
+    requested, note = RANKS.get()
+    if requested is None:
+        return
+    columns = int(case.parameters["cellsX"])
+    case.set("numberOfSubdomains", min(requested, columns))
+    if requested > columns and note is not None:
+        note(
+            f"{requested} ranks asked for, but the slot of case {case.name!r} has {columns} "
+            f"column{'s' if columns > 1 else ''} (cellsX) and each rank takes whole columns: "
+            f"it runs on {columns} rank{'s' if columns > 1 else ''}"
+        )
+
+
 def render_case(case: Case, method: str, dest: Path, toolchain: Toolchain | None = None) -> Path:
     """Write the OpenFOAM case of `case` for `method` into dest (which must not exist)."""
     record = method_record(method)
     case = case.for_method(method)  # its [method] overrides: a case renders as it runs
-    requested = RANKS.get()
-    if requested is not None:
-        case.set("numberOfSubdomains", min(requested, int(case.parameters["cellsX"])))
+    _apply_ranks(case)
     case.validate((method,))
     dest = check_path(Path(dest), "case folder")
     if dest.exists() and any(dest.iterdir()):
