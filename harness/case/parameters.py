@@ -637,7 +637,7 @@ class Relation:
         why = f" ({self.why})" if self.why else ""
         return (
             f"parameter '{self.left}' = {values[self.left]!r} {words[self.op]} "
-            f"{right} = {self.bound(values)!r}{why}"
+            f"{right} = {self.bound(values):.6g}{why}"
         )
 
 
