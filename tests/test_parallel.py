@@ -161,7 +161,8 @@ def test_bad_rank_counts_are_refused_by_name(tmp_path, capsys):
     assert "--np: must be a whole number from 1 to 1024, got 0" in capsys.readouterr().err
     case = paper_case(100)
     case.set("numberOfSubdomains", 101)
-    with pytest.raises(HarnessError, match=r"'numberOfSubdomains' = 101 must be at most cellsX = 100 \("):
+    too_many = r"'numberOfSubdomains' = 101 must be at most cellsX = 100 \("
+    with pytest.raises(HarnessError, match=too_many):
         case.validate()
     assert main(["run", "--case-dir", str(tmp_path), "--np", "2"]) != 0
     assert "--np" in capsys.readouterr().err
