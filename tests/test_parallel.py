@@ -152,6 +152,9 @@ def test_np_on_the_command_line(tmp_path, toolchain, capsys):
         "2 ranks asked for, but the slot of case 'column' has 1 column (cellsX) and each "
         "rank takes whole columns: it runs on 1 rank"
     ]
+    # from Python (harness.simulate(ranks=...)), a warning
+    with ranks(2), pytest.warns(UserWarning, match="'column' has 1 column .* runs on 1 rank"):
+        render_case(column, "mppic", tmp_path / "column-py")
 
 
 def test_bad_rank_counts_are_refused_by_name(tmp_path, capsys):

@@ -12,6 +12,7 @@ import os
 import re
 import shlex
 import shutil
+import warnings
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from contextvars import ContextVar
@@ -273,12 +274,16 @@ RANKS: ContextVar[tuple[int | None, Callable[[str], None] | None]] = ContextVar(
 def ranks(n: int | None, note: Callable[[str], None] | None = None) -> Iterator[None]:
     """Render every case inside on n MPI ranks (None: as the cases say). A case narrower
     than n columns gets one rank per column (the strips are whole columns), and note is
-    told so."""
+    told so (by default a UserWarning, for callers from Python)."""
     token = RANKS.set((n, note))
     try:
         yield
     finally:
         RANKS.reset(token)
+
+
+def _warn(text: str) -> None:
+    warnings.warn(text, UserWarning, stacklevel=4)
 
 
 def _apply_ranks(case: Case) -> None:
@@ -288,8 +293,8 @@ def _apply_ranks(case: Case) -> None:
         return
     columns = int(case.parameters["cellsX"])
     case.set("numberOfSubdomains", min(requested, columns))
-    if requested > columns and note is not None:
-        note(
+    if requested > columns:
+        (note or _warn)(
             f"{requested} ranks asked for, but the slot of case {case.name!r} has {columns} "
             f"column{'s' if columns > 1 else ''} (cellsX) and each rank takes whole columns: "
             f"it runs on {columns} rank{'s' if columns > 1 else ''}"
