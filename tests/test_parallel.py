@@ -121,6 +121,11 @@ def test_mppic_slot_on_two_ranks_keeps_the_balance(tmp_path, toolchain):
     assert imbalance is not None
     assert 1 <= imbalance["mean"] <= imbalance["max"] <= 2
     assert imbalance["mean"] < 2
+    # weighted by the parcels: the busiest rank's parcel-steps over the mean rank's
+    held = b[2][b[2]["nParcels"] > 0]
+    by_hand = 2 * held["maxParcelsPerRank"].sum() / held["nParcels"].sum()
+    assert imbalance["weighted"] == pytest.approx(by_hand, rel=1e-12)
+    assert 1 <= imbalance["weighted"] <= imbalance["max"]
     assert load(dirs[1]).parcel_imbalance is None
 
 

@@ -80,7 +80,10 @@ class CaseData:
     @property
     def parcel_imbalance(self) -> dict[str, Any] | None:
         """The busiest rank's parcels over the mean per rank, averaged over the steps with
-        parcels and at its worst (1: balanced); with the solver's load imbalance of each
+        parcels (`mean`), weighted by their parcels (`weighted`: the busiest rank's
+        parcel-steps over the mean rank's, what the imbalance costs the cloud stage, where
+        the first steps' few parcels count for little) and at its worst (`max`; 1:
+        balanced); with the solver's load imbalance of each
         write interval (`load`) and the times it stopped to be re-split (`rebalanced_at`);
         None for a serial or parcel-free run."""
         column, total = self.method.balance.rank_parcels, self.method.balance.parcels
@@ -91,7 +94,11 @@ class CaseData:
         if held.empty:
             return None
         ratio = held[column] * self.ranks / held[total]
-        found: dict[str, Any] = {"mean": float(ratio.mean()), "max": float(ratio.max())}
+        found: dict[str, Any] = {
+            "mean": float(ratio.mean()),
+            "weighted": float(held[column].sum() * self.ranks / held[total].sum()),
+            "max": float(ratio.max()),
+        }
         if self.load is not None and not self.load.empty:
             stops = self.load[self.load["rebalance"] > 0]
             found["load"] = [float(x) for x in self.load["loadImbalance"]]

@@ -85,7 +85,8 @@ class MethodSummary:
             if self.imbalance:
                 out.append(
                     f"  parcel load: busiest rank / mean {self.imbalance['mean']:.2f} over the "
-                    f"run (worst step {self.imbalance['max']:.2f})" + _rebalances(self.imbalance)
+                    f"steps, {self.imbalance['weighted']:.2f} weighted by their parcels (worst "
+                    f"step {self.imbalance['max']:.2f})" + _rebalances(self.imbalance)
                 )
         for r in runs:
             if not r.ok:
