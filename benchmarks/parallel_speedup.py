@@ -11,8 +11,9 @@ For every method and mesh the serial and the N-rank case are rendered from the s
 (numberOfSubdomains 1 and N; MP-PIC's decomposition is its interleaved slotStrips) and run
 one after the other through their own Allrun. Times are the solver's own ExecutionTime at its
 last step (decomposition and reconstruction left out; they are reported separately as the
-Allrun overhead). Imbalance: the balance file's busiest rank over the mean per rank,
-averaged over the steps that hold parcels.
+Allrun overhead). Imbalance: the run summary's (harness.results.casedata): the balance
+file's busiest rank over the mean per rank, averaged over the steps that hold parcels, and
+weighted by their parcels.
 
 The machine's ceiling: N copies of the serial case run at once, each on its own core. A
 perfect N-rank run does 1/N of the work on every core at that shared pace, so its speed-up
@@ -50,6 +51,7 @@ from foamlib import FoamFile
 from harness.case.case import paper_case
 from harness.case.methods import METHODS
 from harness.case.render import render_case
+from harness.results.casedata import load
 from harness.results.fields import read_balance
 from harness.run.runner import run_case
 from harness.toolchain import Toolchain
@@ -103,13 +105,12 @@ def run_one(
     }
     columns = METHODS[method].balance
     if columns.parcels:
-        held = balance[balance[columns.parcels] > 0]
         out["mean_parcels"] = float(balance[columns.parcels].mean())
         out["final_parcels"] = int(balance[columns.parcels].iloc[-1])
-        if ranks > 1 and not held.empty:
-            ratio = held[columns.rank_parcels] * ranks / held[columns.parcels]
-            out["imbalance_mean"] = float(ratio.mean())
-            out["imbalance_max"] = float(ratio.max())
+        imbalance = load(case_dir).parcel_imbalance if ranks > 1 else None
+        if imbalance is not None:
+            for key in ("mean", "weighted", "max"):
+                out[f"imbalance_{key}"] = imbalance[key]
     return out
 
 
@@ -361,8 +362,13 @@ def main() -> int:
         return 0
     for method, data in report["methods"].items():
         for r in data["rows"]:
-            imb = r["parallel"].get("imbalance_mean")
-            extra = f", parcel imbalance {imb:.2f}" if imb is not None else ""
+            par = r["parallel"]
+            extra = (
+                f", parcel imbalance {par['imbalance_mean']:.2f} "
+                f"({par['imbalance_weighted']:.2f} weighted by the parcels)"
+                if "imbalance_mean" in par
+                else ""
+            )
             print(
                 f"{method} {r['mesh']}: serial {r['serial']['solver_s']:.1f} s, {args.np} ranks "
                 f"{r['parallel']['solver_s']:.1f} s, speed-up {r['speedup']:.2f}{extra}; "

@@ -92,6 +92,7 @@ def test_parallel_benchmark_reports_speedups_imbalance_and_a_cost_model():
         assert model["predicted_speedup"]["16"] == pytest.approx(1 / (f + (1 - f) / 16))
     mppic = r["methods"]["mppic"]["rows"][0]["parallel"]
     assert 1 <= mppic["imbalance_mean"] <= mppic["imbalance_max"] <= 2
+    assert 1 <= mppic["imbalance_weighted"] <= mppic["imbalance_max"]
     assert r["methods"]["mppic"]["cost_model"]["s_per_parcel_step"] > 0
 
 
