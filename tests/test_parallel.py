@@ -374,6 +374,38 @@ def test_slot_strips_grade_by_the_expected_load(tmp_path, toolchain):
     assert list(mirrored) == list(graded[::-1]), (mirrored, graded)
 
 
+@pytest.mark.parametrize(
+    ("n_ranks", "strips", "graded"), [(3, 10, False), (4, 10, False), (6, 5, True)]
+)
+def test_slot_strips_give_every_rank_its_share(tmp_path, toolchain, n_ranks, strips, graded):
+    """Each rank ends with its share of the slot's weight to about one column's, whatever
+    the rounding of the strips' widths: cut at equal weights and dealt out in turn, the
+    strips gave 30, 40 and 30 of 100 equal columns to 3 ranks of 10 strips, 20 and 30 to
+    4, and 1.33x the mean weight to the busiest of 6 graded ranks."""
+    case = _paper_on((100, 25), 4.0)
+    case.set("numberOfSubdomains", n_ranks)
+    case_dir = render_case(case, "mppic", tmp_path / "strips")
+    path = case_dir / "system" / "decomposeParDict"
+    text = re.sub(r"stripsPerRank\s+\d+;", f"stripsPerRank {strips};", path.read_text())
+    if graded:
+        text = re.sub(r"peak\s+[0-9.e+-]+;", "peak 10;", text)
+        text = re.sub(r"length\s+[0-9.e+-]+;", "length 0.1;", text)
+    else:
+        text = re.sub(r"expectedLoad\s*\{[^}]*\}", "", text)
+    path.write_text(text)
+    columns = _cell_ranks(case_dir, toolchain).reshape(25, 100)[0]
+    x = (np.arange(100) + 0.5) / 100
+    weight = 1 + 10 * np.exp(-(x - x[0]) / 0.1) if graded else np.ones(100)
+    per_rank = np.bincount(columns, weights=weight, minlength=n_ranks)
+    share = weight.sum() / n_ranks
+    assert np.abs(per_rank - share).max() <= weight.max(), (per_rank, share)
+    assert per_rank.max() / share < 1.03
+    # still n_ranks x strips strips, dealt out in turn
+    starts = np.concatenate(([0], np.flatnonzero(np.diff(columns)) + 1))
+    assert len(starts) == n_ranks * strips
+    assert list(columns[starts]) == list(range(n_ranks)) * strips
+
+
 def test_slot_strips_refuse_a_bad_expected_load(tmp_path, toolchain):
     """A wall other than left or right, or a length <= 0: decomposePar stops naming it."""
     case = paper_case(1000)

@@ -223,26 +223,55 @@ Foam::labelList Foam::slotStrips::stripRanks
             << " strips of one column" << endl;
     }
 
-    labelList rank(nPoints, 0);
-    scalar before = 0;  // weight of the columns left of the current one
-    for (label c = 0; c < nColumns; ++c)
+    // Strip k belongs to rank k % nDomains_, in round k / nDomains_. A strip
+    // takes columns while the middle of the next one stays within its goal:
+    // before the last round, the rank's share of the rounds so far less what
+    // the rank holds (so that a rank that got a heavy column takes less
+    // later); in the last round, an equal part of the weight left (so that
+    // the last strip does not take what every rank's rounding left over).
+    // Cuts at equal weights dealt out in turn let the rounding of the strips'
+    // widths repeat with the rank count: 30, 40 and 30 of 100 equal columns
+    // for 3 ranks of 10 strips, 20 and 30 for 4, 10 and 5 for 16 ranks of 5.
+    // Every strip holds at least one column. The walk starts at the expected
+    // load's wall, so that strips from the right wall mirror those from the
+    // left.
+    const scalar share = total/nStrips;
+    const label lastRound = (nStrips - 1)/nDomains_;
+    const bool fromRight = !given && loadWall_ == 1;
+    scalarList taken(nDomains_, Zero);
+    scalar used = 0;
+    scalar inStrip = 0;
+    label strip = 0;
+    auto goalOf = [&](const label k) -> scalar
     {
+        return k/nDomains_ == lastRound
+          ? (total - used)/(nStrips - k)
+          : (k/nDomains_ + 1)*share - taken[k % nDomains_];
+    };
+    scalar goal = goalOf(0);
+    labelList rank(nPoints, 0);
+    for (label step = 0; step < nColumns; ++step)
+    {
+        const label c = fromRight ? nColumns - 1 - step : step;
         scalar column = 0;
         for (label j = starts[c]; j < starts[c + 1]; ++j)
         {
             column += weights[order[j]];
         }
-        // the strip that holds the column's middle
-        const label strip = min
-        (
-            nStrips - 1,
-            label(std::floor((before + 0.5*column)/total*nStrips))
-        );
+        if (inStrip > 0 && strip < nStrips - 1 && inStrip + 0.5*column > goal)
+        {
+            ++strip;
+            inStrip = 0;
+            goal = goalOf(strip);
+        }
+        const label owner = strip % nDomains_;
         for (label j = starts[c]; j < starts[c + 1]; ++j)
         {
-            rank[order[j]] = strip % nDomains_;
+            rank[order[j]] = owner;
         }
-        before += column;
+        taken[owner] += column;
+        inStrip += column;
+        used += column;
     }
     return rank;
 }

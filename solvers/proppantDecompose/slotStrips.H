@@ -7,9 +7,12 @@ Class
 
 Description
     Splits the slot into nDomains x stripsPerRank strips across x (whole
-    columns of cells each, with equal shares of the cells, or of the cell
-    weights when decomposePar is given a weightField) and deals them out to
-    the ranks in turn: strip s goes to rank s mod nDomains.
+    columns of cells each) and deals them out to the ranks in turn: strip s
+    goes to rank s mod nDomains. The strips are cut so that each rank ends
+    with an equal share of the cells, or of the cell weights when
+    decomposePar is given a weightField, to about one column's: each strip
+    makes up its rank's share of the rounds so far, the last round splits
+    what is left equally.
 
     Why: one strip per rank (stripsPerRank 1, the same as simple (N 1 1))
     suits the concentration method, whose cost is its cells. MP-PIC's cost
