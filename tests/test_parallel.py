@@ -375,13 +375,18 @@ def test_slot_strips_grade_by_the_expected_load(tmp_path, toolchain):
 
 
 @pytest.mark.parametrize(
-    ("n_ranks", "strips", "graded"), [(3, 10, False), (4, 10, False), (6, 5, True)]
+    ("n_ranks", "strips", "graded", "within"),
+    [(3, 10, False, 1.03), (4, 10, False, 1.03), (6, 5, True, 1.03), (32, 1, True, None)],
 )
-def test_slot_strips_give_every_rank_its_share(tmp_path, toolchain, n_ranks, strips, graded):
+def test_slot_strips_give_every_rank_its_share(
+    tmp_path, toolchain, n_ranks, strips, graded, within
+):
     """Each rank ends with its share of the slot's weight to about one column's, whatever
     the rounding of the strips' widths: cut at equal weights and dealt out in turn, the
     strips gave 30, 40 and 30 of 100 equal columns to 3 ranks of 10 strips, 20 and 30 to
-    4, and 1.33x the mean weight to the busiest of 6 graded ranks."""
+    4, 1.24x the mean weight to the busiest of 6 graded ranks, and no column at all to 2
+    of 32 graded ranks (there a cell beside the wall alone outweighs 1.7 shares, so only
+    the one-column bound holds)."""
     case = _paper_on((100, 25), 4.0)
     case.set("numberOfSubdomains", n_ranks)
     case_dir = render_case(case, "mppic", tmp_path / "strips")
@@ -398,8 +403,10 @@ def test_slot_strips_give_every_rank_its_share(tmp_path, toolchain, n_ranks, str
     weight = 1 + 10 * np.exp(-(x - x[0]) / 0.1) if graded else np.ones(100)
     per_rank = np.bincount(columns, weights=weight, minlength=n_ranks)
     share = weight.sum() / n_ranks
+    assert (per_rank > 0).all(), per_rank
     assert np.abs(per_rank - share).max() <= weight.max(), (per_rank, share)
-    assert per_rank.max() / share < 1.03
+    if within is not None:
+        assert per_rank.max() / share < within
     # still n_ranks x strips strips, dealt out in turn
     starts = np.concatenate(([0], np.flatnonzero(np.diff(columns)) + 1))
     assert len(starts) == n_ranks * strips

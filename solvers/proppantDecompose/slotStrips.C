@@ -227,15 +227,18 @@ Foam::labelList Foam::slotStrips::stripRanks
     // takes columns while the middle of the next one stays within its goal:
     // before the last round, the rank's share of the rounds so far less what
     // the rank holds (so that a rank that got a heavy column takes less
-    // later); in the last round, an equal part of the weight left (so that
-    // the last strip does not take what every rank's rounding left over).
-    // Cuts at equal weights dealt out in turn let the rounding of the strips'
-    // widths repeat with the rank count: 30, 40 and 30 of 100 equal columns
-    // for 3 ranks of 10 strips, 20 and 30 for 4, 10 and 5 for 16 ranks of 5.
-    // Every strip holds at least one column. The walk starts at the expected
-    // load's wall, so that strips from the right wall mirror those from the
-    // left.
+    // later); in the last round, what the rank still lacks of its share,
+    // scaled so that the round's strips share what is left (so that the last
+    // strip does not take what every rank's rounding left over). Cuts at
+    // equal weights dealt out in turn let the rounding of the strips' widths
+    // repeat with the rank count: 30, 40 and 30 of 100 equal columns for 3
+    // ranks of 10 strips, 10 and 5 for 16 ranks of 5, and some ranks none at
+    // all with graded weights and many ranks. Every strip holds at least one
+    // column, and leaves one for each strip after it. The walk starts at the
+    // expected load's wall, so that strips from the right wall mirror those
+    // from the left.
     const scalar share = total/nStrips;
+    const scalar rankShare = total/nDomains_;
     const label lastRound = (nStrips - 1)/nDomains_;
     const bool fromRight = !given && loadWall_ == 1;
     scalarList taken(nDomains_, Zero);
@@ -244,9 +247,19 @@ Foam::labelList Foam::slotStrips::stripRanks
     label strip = 0;
     auto goalOf = [&](const label k) -> scalar
     {
-        return k/nDomains_ == lastRound
-          ? (total - used)/(nStrips - k)
-          : (k/nDomains_ + 1)*share - taken[k % nDomains_];
+        if (k/nDomains_ < lastRound)
+        {
+            return (k/nDomains_ + 1)*share - taken[k % nDomains_];
+        }
+        scalar lacking = 0;
+        for (label later = k; later < nStrips; ++later)
+        {
+            lacking += max(rankShare - taken[later % nDomains_], scalar(0));
+        }
+        const scalar left = total - used;
+        return lacking > 0
+          ? max(rankShare - taken[k % nDomains_], scalar(0))*left/lacking
+          : left/(nStrips - k);
     };
     scalar goal = goalOf(0);
     labelList rank(nPoints, 0);
@@ -258,7 +271,14 @@ Foam::labelList Foam::slotStrips::stripRanks
         {
             column += weights[order[j]];
         }
-        if (inStrip > 0 && strip < nStrips - 1 && inStrip + 0.5*column > goal)
+        if
+        (
+            inStrip > 0 && strip < nStrips - 1
+         && (
+                inStrip + 0.5*column > goal
+             || nColumns - step <= nStrips - 1 - strip
+            )
+        )
         {
             ++strip;
             inStrip = 0;
