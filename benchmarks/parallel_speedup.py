@@ -11,8 +11,8 @@ For every method and mesh the serial and the N-rank case are rendered from the s
 (numberOfSubdomains 1 and N; MP-PIC's decomposition is its interleaved slotStrips) and run
 one after the other through their own Allrun. Times are the solver's own ExecutionTime at its
 last step (decomposition and reconstruction left out; they are reported separately as the
-Allrun overhead). Imbalance: the run summary's (harness.results.casedata): the balance
-file's busiest rank over the mean per rank, averaged over the steps that hold parcels, and
+Allrun overhead). Imbalance: as in the run summary (harness.results.casedata), the balance
+file's busiest rank over the mean per rank, averaged over the steps that hold parcels and
 weighted by their parcels.
 
 The machine's ceiling: N copies of the serial case run at once, each on its own core. A
@@ -52,7 +52,6 @@ from harness.case.case import paper_case
 from harness.case.methods import METHODS
 from harness.case.render import render_case
 from harness.results.casedata import load
-from harness.results.fields import read_balance
 from harness.run.runner import run_case
 from harness.toolchain import Toolchain
 
@@ -94,7 +93,6 @@ def run_one(
         raise SystemExit(f"{case_dir}: {result.message}\n" + "\n".join(result.log_tail))
     log = (case_dir / f"log.{METHODS[method].solver}").read_text()
     clock = float(_EXEC.findall(log)[-1])
-    balance = read_balance(case_dir)
     out = {
         "case_dir": str(case_dir),
         "ranks": ranks,
@@ -105,9 +103,11 @@ def run_one(
     }
     columns = METHODS[method].balance
     if columns.parcels:
-        out["mean_parcels"] = float(balance[columns.parcels].mean())
-        out["final_parcels"] = int(balance[columns.parcels].iloc[-1])
-        imbalance = load(case_dir).parcel_imbalance if ranks > 1 else None
+        data = load(case_dir)  # its balance and its imbalance, as the run summary's
+        parcels = data.balance[columns.parcels]
+        out["mean_parcels"] = float(parcels.mean())
+        out["final_parcels"] = int(parcels.iloc[-1])
+        imbalance = data.parcel_imbalance
         if imbalance is not None:
             for key in ("mean", "weighted", "max"):
                 out[f"imbalance_{key}"] = imbalance[key]
