@@ -30,6 +30,8 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
+
 from ..errors import HarnessError
 from .parameters import Spec
 from .ports import PORT_FIELDS, Case, Port, port_concentration, port_flow
@@ -286,12 +288,8 @@ def flow_at(case: Case, port: Port, t: float) -> float:
     series = port_series(case, port)
     if series is None:
         return port_flow(case, port)
-    times, flows, _ = series
-    for i in range(len(times) - 1):
-        if t <= times[i + 1]:
-            w = (t - times[i]) / (times[i + 1] - times[i])
-            return flows[i] + max(0.0, min(w, 1.0)) * (flows[i + 1] - flows[i])
-    return flows[-1]
+    times, flows, _ = series  # increasing times
+    return float(np.interp(t, times, flows))
 
 
 def peak_flow(case: Case, port: Port) -> float:
